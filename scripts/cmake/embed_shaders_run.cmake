@@ -1,0 +1,10 @@
+# Script mode: writes OUT defining qv::embedded_shader(name) over FILES.
+set(body "// Generated from shaders/ by cmake/embed_shaders_run.cmake; do not edit.\n#include <cstring>\n\nnamespace qv {\n\nconst char* embedded_shader(const char* name) {\n")
+foreach(file IN LISTS FILES)
+  get_filename_component(name ${file} NAME)
+  file(READ ${file} text)
+  string(APPEND body "  if (std::strcmp(name, \"${name}\") == 0) return R\"QVSHADER(${text})QVSHADER\";\n")
+endforeach()
+string(APPEND body "  return nullptr;\n}\n\n}  // namespace qv\n")
+file(WRITE ${OUT}.tmp "${body}")
+file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)

@@ -1,0 +1,21 @@
+// json_parse.h: a strict RFC 8259 parser for small documents (no comments, no trailing commas, no NaN).
+// Nesting deeper than max_depth is refused rather than recursed into, so hostile input cannot overflow
+// the stack.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "json/json_value.h"
+
+namespace qv {
+
+struct JsonParseResult {
+  std::optional<JsonValue> value;
+  std::string error;  // "line 1, column 7: expected ':'" when value is empty
+};
+
+JsonParseResult parse_json(std::string_view text, int max_depth = 64);
+
+}  // namespace qv

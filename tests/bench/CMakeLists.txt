@@ -1,0 +1,12 @@
+# Benchmarks print numbers; they are never timed tests. Each *_bench.cpp is one Google Benchmark
+# executable; `cmake --build BUILD --target bench` builds them all.
+find_package(benchmark REQUIRED)
+add_custom_target(bench)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source IN LISTS BENCH_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE app benchmark::benchmark)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  add_dependencies(bench ${name})
+endforeach()
