@@ -31,8 +31,21 @@ find_program(QUATVIEW_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
 
 include(scripts/cmake/glad.cmake)
 
-# Shaders are embedded into the binary, so quatview runs from anywhere.
-include(scripts/cmake/embed_shaders.cmake)
+
+# One library per src/ folder, from the .cpp files in it (EXTRA: generated sources).
+file(WRITE ${CMAKE_BINARY_DIR}/generated/empty_module.cpp "// a module with no sources yet\n")
+function(quatview_module name)
+  cmake_parse_arguments(ARG "" "" "EXCLUDE;EXTRA" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+  foreach(excluded IN LISTS ARG_EXCLUDE)
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${excluded})
+  endforeach()
+  if(NOT sources AND NOT ARG_EXTRA)
+    set(sources ${CMAKE_BINARY_DIR}/generated/empty_module.cpp)
+  endif()
+  add_library(${name} STATIC ${sources} ${ARG_EXTRA})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+endfunction()
 
 add_subdirectory(src/json)
 add_subdirectory(src/mesh)
