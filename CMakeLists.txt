@@ -30,6 +30,7 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_program(QUATVIEW_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 include(scripts/cmake/glad.cmake)
+include(scripts/cmake/imgui_backend.cmake)
 
 
 # One library per src/ folder, from the .cpp files in it (EXTRA: generated sources).

@@ -1,4 +1,54 @@
 // quatview: an OpenGL virtual-trackball viewer for glTF models, and its headless commands.
-#include "app/cli.h"
+// The window's recipe; everything it calls is reachable from tests (Viewer, run_window_frame).
+#include <iostream>
+#include <string>
+#include <vector>
 
-int main(int argc, char** argv) { return qv::run_cli(argc, argv); }
+#include "app/cli.h"
+#include "app/imgui_layer.h"
+#include "app/viewer.h"
+#include "app/window_app.h"
+#include "platform/glfw_window.h"
+
+int main(int argc, char** argv) {
+  if (qv::is_subcommand(argc, argv)) return qv::run_cli(argc, argv);
+  qv::WindowOptions options;
+  int early_exit = qv::parse_window_options({argv + 1, argv + argc}, &options, std::cout, std::cerr);
+  if (early_exit >= 0) return early_exit;
+  std::string model = options.model.empty() ? qv::bundled_model_path() : options.model;
+  std::string error;
+
+  // 1. Window and GL context
+  auto window = qv::GlfwWindow::create(options.size.x, options.size.y, "quatview", &error);
+  if (!window) {
+    std::cerr << "quatview: " << error << "\nquatview: without a display, draw a picture with "
+              << "`quatview render MODEL -o out.png`\n";
+    return 1;
+  }
+
+  // 2. ImGui
+  qv::ImGuiLayer ui;
+  if (!ui.init(window->handle(), "imgui.ini", &error)) {
+    std::cerr << "quatview: " << error << "\n";
+    return 1;
+  }
+
+  // 3. Viewer
+  qv::Viewer viewer;
+  if (!viewer.init_gl(&error)) {
+    std::cerr << "quatview: " << error << "\n";
+    return 1;
+  }
+  if (!viewer.open_model_now(model, &error)) std::cerr << "quatview: " << error << "\n";
+  window->set_title("quatview - " + model);
+
+  // Main loop
+  while (qv::run_window_frame(*window, ui, viewer, options)) {
+  }
+
+  // Cleanup (reverse order)
+  viewer.shutdown_gl();
+  ui.shutdown();
+  window.reset();
+  return 0;
+}

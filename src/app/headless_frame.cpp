@@ -1,0 +1,53 @@
+#include "app/headless_frame.h"
+
+#include <cstring>
+
+#include "app/viewer.h"
+#include "platform/osmesa_context.h"
+#include "render/gl_loader.h"
+
+namespace qv {
+
+HeadlessResult render_headless(const std::string& model_path, const HeadlessOptions& options) {
+  HeadlessResult result;
+  LoadResult loaded = load_model(model_path);
+  if (!loaded.mesh) {
+    result.error = loaded.error;
+    result.exit_code = 2;
+    return result;
+  }
+  result.warnings = loaded.warnings;
+
+  glm::ivec2 size = options.size;
+  std::string error;
+  auto context = OsmesaContext::create(size.x, size.y, &error);
+  if (!context) {
+    result.error = error;
+    result.exit_code = 1;
+    return result;
+  }
+  result.renderer = gl_renderer_string();
+
+  Viewer viewer;
+  if (!viewer.init_gl(&error)) {
+    result.error = error;
+    result.exit_code = 1;
+    return result;
+  }
+  viewer.set_model(std::move(*loaded.mesh), model_path, loaded.warnings, loaded.summary);
+  viewer.settings().show_overlay = options.overlay;
+  viewer.settings().show_panels = options.ui;
+  viewer.camera_state().zoom = options.zoom;
+  if (options.orientation) viewer.trackball().set_orientation(glm::quat(*options.orientation));
+
+  viewer.frame(0.0, size, size);
+  glFinish();
+
+  result.image = make_image(size.x, size.y);
+  std::memcpy(result.image.rgba.data(), context->pixels(), result.image.rgba.size());
+  flip_rows(result.image);  // GL rows run bottom to top
+  viewer.shutdown_gl();
+  return result;
+}
+
+}  // namespace qv

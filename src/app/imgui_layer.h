@@ -1,0 +1,38 @@
+// imgui_layer.h: Dear ImGui's context and backends for one host. The renderer backend is ImGui's OpenGL3
+// backend compiled against our loader, so the same panels draw in the window and headless; the platform
+// backend (GLFW) is used only in the window. Headless, display size and time come from the caller.
+#pragma once
+
+#include <string>
+
+#include <glm/vec2.hpp>
+
+struct GLFWwindow;
+
+namespace qv {
+
+class ImGuiLayer {
+ public:
+  ~ImGuiLayer() { shutdown(); }
+  // window: GLFW input and clipboard; nullptr for headless. ini_path: layout file ("" = none, headless).
+  bool init(GLFWwindow* window, const std::string& ini_path, std::string* error);
+  void shutdown();
+  bool ready() const { return ready_; }
+
+  // Window: GLFW supplies sizes and input. Headless: window_size (units) and framebuffer scale given here.
+  void begin_frame(glm::ivec2 window_size, glm::vec2 framebuffer_scale, float dt_s);
+  void end_frame_and_draw();
+
+  bool wants_mouse() const;
+  bool wants_keyboard() const;
+
+ private:
+  bool ready_ = false;
+  bool has_platform_ = false;
+  std::string ini_path_;
+};
+
+// Whether this build can draw panels headless (the ImGui OpenGL3 backend source was found at build time).
+bool imgui_headless_available();
+
+}  // namespace qv

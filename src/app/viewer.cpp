@@ -1,0 +1,374 @@
+#include "app/viewer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace qv {
+namespace {
+
+constexpr double kDoubleClickS = 0.3;
+// Towards the light, in camera space: upper left, in front.
+const glm::vec3 kLightFromCamera = glm::normalize(glm::vec3(-0.45f, 0.65f, 0.6f));
+
+// The orientation that shows the face whose outward normal is `toward_viewer` (object space) to the
+// camera, with `up` (object space) pointing up.
+glm::quat view_orientation(glm::vec3 toward_viewer, glm::vec3 up) {
+  // Columns: the object vectors that must land on world x, y, z; the rotation is the inverse (transpose).
+  glm::mat3 m(glm::cross(up, toward_viewer), up, toward_viewer);
+  return glm::normalize(glm::quat_cast(glm::transpose(m)));
+}
+
+}  // namespace
+
+Viewer::Viewer() = default;
+Viewer::~Viewer() = default;
+
+bool Viewer::init_gl(std::string* error) {
+  if (!mesh_renderer_.init(error)) return false;
+  if (!line_renderer_.init(error)) return false;
+  gl_ready_ = true;
+  return true;
+}
+
+void Viewer::shutdown_gl() {
+  gpu_mesh_.release();
+  line_renderer_.release();
+  mesh_renderer_.release();
+  gl_ready_ = false;
+}
+
+// --- Model ---
+
+bool Viewer::open_model_now(const std::string& path, std::string* error) {
+  LoadResult result = load_model(path);
+  if (!result.mesh) {
+    *error = result.error;
+    status_ = result.error;
+    return false;
+  }
+  apply_model_result(std::move(result), path);
+  return true;
+}
+
+void Viewer::open_model(const std::string& path) {
+  loader_.start(path);
+  status_ = "loading " + path;
+  dirty_ = true;
+}
+
+void Viewer::apply_model_result(LoadResult result, const std::string& path) {
+  if (!result.mesh) {
+    status_ = result.error + (has_model() ? " (kept " + model_path_ + ")" : "");
+    dirty_ = true;
+    return;
+  }
+  set_model(std::move(*result.mesh), path, std::move(result.warnings), std::move(result.summary));
+}
+
+void Viewer::set_model(MeshData mesh, const std::string& path, std::vector<std::string> warnings,
+                       ModelSummary summary) {
+  gpu_mesh_.upload(mesh);
+  bounds_ = mesh.bounds;
+  pivot_ = bounds_.center;
+  settings_.axis_demo.point = bounds_.center;
+  model_path_ = path;
+  warnings_ = std::move(warnings);
+  summary_ = std::move(summary);
+  status_ = warnings_.empty() ? "" : std::to_string(warnings_.size()) + " warning(s) while loading " + path;
+  dirty_ = true;
+}
+
+// --- Input ---
+
+void Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_captured_keyboard) {
+  glm::vec2 px(static_cast<float>(e.x), static_cast<float>(e.y));
+  switch (e.type) {
+    case InputEvent::Type::press:
+      if (ui_captured_mouse) return;
+      if (e.button == MouseButton::left) {
+        if (trackball_.press(px, e.mods, e.time_s)) dirty_ = true;
+      } else {
+        begin_pan(px);
+      }
+      dirty_ = true;
+      return;
+    case InputEvent::Type::move:
+      if (panning_) {
+        float scale = 1.0f / std::max(camera_view_.ball_radius_px, 1.0f);
+        glm::vec2 delta = (px - pan_start_px_) * scale;
+        camera_state_.pan = pan_start_ + glm::vec2(-delta.x, delta.y);
+        dirty_ = true;
+      } else if (trackball_.move(px, e.time_s)) {
+        dirty_ = true;
+      }
+      return;
+    case InputEvent::Type::release:
+      if (panning_ && e.button != MouseButton::left) {
+        panning_ = false;
+      } else if (e.button == MouseButton::left) {
+        if (trackball_.release(px, e.time_s)) dirty_ = true;
+      }
+      dirty_ = true;
+      return;
+    case InputEvent::Type::scroll:
+      if (ui_captured_mouse) return;
+      camera_state_.zoom = clamp_zoom(camera_state_.zoom * std::pow(1.1f, static_cast<float>(e.scroll_y)));
+      dirty_ = true;
+      return;
+    case InputEvent::Type::key: {
+      if (ui_captured_keyboard) return;
+      if (const KeyBinding* binding = find_binding(e.key, e.mods)) perform(binding->action, e.time_s);
+      return;
+    }
+    case InputEvent::Type::drop:
+      open_model(e.path);
+      return;
+    case InputEvent::Type::resize:
+      dirty_ = true;
+      return;
+  }
+}
+
+void Viewer::begin_pan(glm::vec2 px) {
+  panning_ = true;
+  pan_start_px_ = px;
+  pan_start_ = camera_state_.pan;
+}
+
+void Viewer::set_view(const glm::quat& orientation) {
+  trackball_.set_orientation(orientation);
+  dirty_ = true;
+}
+
+void Viewer::perform(ViewerAction action, double t_s) {
+  using A = ViewerAction;
+  TrackballSettings s = trackball_.settings();
+  bool settings_changed = false;
+  switch (action) {
+    case A::quit_or_cancel:
+      if (trackball_.dragging() || trackball_.spinning() || trackball_.snapping())
+        trackball_.cancel();
+      else
+        requests_.quit = true;
+      break;
+    case A::reset:
+      trackball_.reset();
+      camera_state_ = CameraState{};
+      pivot_ = bounds_.center;
+      break;
+    case A::undo: trackball_.undo(); break;
+    case A::redo: trackball_.redo(); break;
+    case A::snap_canonical: trackball_.snap_to_nearest_canonical(t_s); break;
+    case A::view_front: set_view(glm::quat(1, 0, 0, 0)); break;
+    case A::view_back: set_view(view_orientation({0, 0, -1}, {0, 1, 0})); break;
+    case A::view_right: set_view(view_orientation({1, 0, 0}, {0, 1, 0})); break;
+    case A::view_left: set_view(view_orientation({-1, 0, 0}, {0, 1, 0})); break;
+    case A::view_top: set_view(view_orientation({0, 1, 0}, {0, 0, -1})); break;
+    case A::view_bottom: set_view(view_orientation({0, -1, 0}, {0, 0, 1})); break;
+    case A::cycle_mode:
+      s.mode = s.mode == DragMode::absolute ? DragMode::incremental : DragMode::absolute;
+      settings_changed = true;
+      break;
+    case A::cycle_angle_rule:
+      s.angle = s.angle == ArcAngle::single ? ArcAngle::doubled : ArcAngle::single;
+      settings_changed = true;
+      break;
+    case A::cycle_surface:
+      s.surface = s.surface == ProjectionSurface::sphere ? ProjectionSurface::bell
+                  : s.surface == ProjectionSurface::bell ? ProjectionSurface::arcball
+                                                         : ProjectionSurface::sphere;
+      settings_changed = true;
+      break;
+    case A::toggle_ellipse:
+      s.ball = s.ball == BallShape::circle ? BallShape::ellipse : BallShape::circle;
+      settings_changed = true;
+      break;
+    case A::toggle_spin:
+      s.spin = !s.spin;
+      settings_changed = true;
+      break;
+    case A::cycle_frame:
+      s.frame = s.frame == RotationFrame::world ? RotationFrame::object : RotationFrame::world;
+      settings_changed = true;
+      break;
+    case A::toggle_axis_snap:
+      s.snap_deg = s.snap_deg > 0.0f ? 0.0f : 10.0f;
+      settings_changed = true;
+      break;
+    case A::toggle_overlay: settings_.show_overlay = !settings_.show_overlay; break;
+    case A::toggle_panels: settings_.show_panels = !settings_.show_panels; break;
+    case A::toggle_help: settings_.show_help = !settings_.show_help; break;
+    case A::screenshot:
+    case A::screenshot_no_panels:
+      requests_.screenshot = true;
+      requests_.screenshot_with_panels = action == A::screenshot;
+      break;
+    case A::toggle_recording: requests_.toggle_recording = true; break;
+    case A::reload:
+      if (!model_path_.empty()) open_model(model_path_);
+      break;
+    case A::zoom_in: camera_state_.zoom = clamp_zoom(camera_state_.zoom * 1.25f); break;
+    case A::zoom_out: camera_state_.zoom = clamp_zoom(camera_state_.zoom / 1.25f); break;
+  }
+  if (settings_changed) trackball_.set_settings(s);
+  dirty_ = true;
+}
+
+HostRequests Viewer::take_requests() {
+  HostRequests r = requests_;
+  requests_ = {};
+  return r;
+}
+
+bool Viewer::animating() const {
+  return trackball_.dragging() || trackball_.spinning() || trackball_.snapping() || loader_.busy() ||
+         (settings_.axis_demo.enabled && settings_.axis_demo.animate);
+}
+
+glm::quat Viewer::axis_demo_rotation() const {
+  const AxisDemoSettings& demo = settings_.axis_demo;
+  float length = glm::length(demo.direction);
+  if (!demo.enabled || !(length > 1e-6f) || !std::isfinite(demo.angle_deg)) return glm::quat(1, 0, 0, 0);
+  return glm::angleAxis(glm::radians(demo.angle_deg), demo.direction / length);
+}
+
+// --- Frame ---
+
+void Viewer::update_trackball_geometry(glm::ivec2 window_size) {
+  trackball_.set_viewport(glm::vec2(window_size));
+  if (settings_.ball_follows_model && has_model()) {
+    trackball_.set_ball_center(camera_view_.ball_center_px);
+    TrackballSettings s = trackball_.settings();
+    float half_short = 0.5f * static_cast<float>(std::max(1, std::min(window_size.x, window_size.y)));
+    float fraction = std::clamp(camera_view_.ball_radius_px / half_short, 0.05f, 4.0f);
+    if (std::abs(fraction - s.radius_fraction) > 1e-4f && !trackball_.dragging()) {
+      s.radius_fraction = fraction;
+      trackball_.set_settings(s);
+    }
+  } else {
+    trackball_.use_window_center();
+  }
+}
+
+void Viewer::frame(double t_s, glm::ivec2 window_size, glm::ivec2 framebuffer_size) {
+  if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
+  window_size_ = window_size;
+
+  camera_view_ = frame_camera(bounds_, camera_state_, window_size);
+  update_trackball_geometry(window_size);
+  trackball_.update(t_s);
+
+  AxisDemoSettings& demo = settings_.axis_demo;
+  if (demo.enabled && demo.animate) {
+    if (axis_demo_last_s_ >= 0.0)
+      demo.angle_deg = std::fmod(demo.angle_deg + demo.speed_deg_s * static_cast<float>(t_s - axis_demo_last_s_), 360.0f);
+    axis_demo_last_s_ = t_s;
+  } else {
+    axis_demo_last_s_ = -1.0;
+  }
+  last_time_s_ = t_s;
+  dirty_ = false;
+
+  if (!gl_ready_ || framebuffer_size.x <= 0 || framebuffer_size.y <= 0) return;  // minimised: nothing to draw
+
+  glViewport(0, 0, framebuffer_size.x, framebuffer_size.y);
+  glDisable(GL_DITHER);
+  glClearColor(settings_.background.r, settings_.background.g, settings_.background.b, 1.0f);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  glm::quat q = trackball_.orientation();
+  MeshDrawParams params;
+  params.pivot = pivot_;
+  params.projection = camera_view_.projection;
+  params.axis_rotation = axis_demo_rotation();
+  params.axis_pivot = demo.point;
+  if (settings_.orbit_camera) {
+    // The camera orbits the pivot by q^-1: the same picture as turning the object by q, but the light
+    // travels with the camera, so the model's shading stays put.
+    glm::mat4 orbit = glm::translate(glm::mat4(1.0f), pivot_) * glm::mat4_cast(q) *
+                      glm::translate(glm::mat4(1.0f), -pivot_);
+    params.view = camera_view_.view * orbit;
+    params.eye_world = pivot_ + glm::conjugate(q) * (camera_view_.eye - pivot_);
+    params.light_dir_world = glm::conjugate(q) * kLightFromCamera;
+  } else {
+    params.orientation = q;
+    params.view = camera_view_.view;
+    params.eye_world = camera_view_.eye;
+    params.light_dir_world = kLightFromCamera;
+  }
+  mesh_renderer_.draw(gpu_mesh_, params);
+  for (const glm::quat& ghost : ghosts_) {
+    MeshDrawParams g = params;
+    g.orientation = ghost;
+    mesh_renderer_.draw(gpu_mesh_, g);
+  }
+
+  glm::mat4 view_projection = params.projection * params.view;
+  if (demo.enabled && demo.draw_axis && glm::length(demo.direction) > 1e-6f) {
+    glm::vec3 d = glm::normalize(demo.direction) * std::max(bounds_.radius, 1e-3f) * 1.6f;
+    world_lines_.segment(demo.point - d, demo.point + d, {1.0f, 0.85f, 0.2f, 1.0f});
+  }
+  line_renderer_.draw(world_lines_, view_projection, false, 2.0f);
+  world_lines_.clear();
+  if (settings_.show_overlay) draw_overlay(window_size);
+}
+
+void Viewer::draw_overlay(glm::ivec2 window_size) {
+  const BallGeometry& ball = trackball_.ball();
+  const TrackballSettings& s = trackball_.settings();
+  screen_lines_.clear();
+  auto circle = [&](float fraction, glm::vec4 color) {
+    constexpr int kSegments = 96;
+    for (int i = 0; i < kSegments; ++i) {
+      float a0 = glm::two_pi<float>() * i / kSegments, a1 = glm::two_pi<float>() * (i + 1) / kSegments;
+      glm::vec2 p0 = ball_to_window(fraction * glm::vec2(std::cos(a0), std::sin(a0)), ball);
+      glm::vec2 p1 = ball_to_window(fraction * glm::vec2(std::cos(a1), std::sin(a1)), ball);
+      screen_lines_.segment({p0, 0.0f}, {p1, 0.0f}, color);
+    }
+  };
+  circle(1.0f, {0.9f, 0.9f, 0.95f, 0.35f});
+  if (s.surface == ProjectionSurface::bell) circle(1.0f / std::sqrt(2.0f), {0.6f, 0.8f, 1.0f, 0.25f});
+
+  DragOverlay drag = trackball_.drag_overlay();
+  if (drag.active) {
+    // The great-circle arc between the two ball points, drawn on the front of the ball.
+    glm::vec3 a = glm::normalize(drag.from), b = glm::normalize(drag.to);
+    constexpr int kSteps = 32;
+    glm::vec2 previous = ball_to_window(glm::vec2(a), ball);
+    for (int i = 1; i <= kSteps; ++i) {
+      float t = static_cast<float>(i) / kSteps;
+      float cos_angle = std::clamp(glm::dot(a, b), -1.0f, 1.0f);
+      float angle = std::acos(cos_angle);
+      glm::vec3 p = angle < 1e-4f ? glm::mix(a, b, t)
+                                  : (std::sin((1 - t) * angle) * a + std::sin(t * angle) * b) / std::sin(angle);
+      glm::vec2 next = ball_to_window(glm::vec2(p), ball);
+      screen_lines_.segment({previous, 0.0f}, {next, 0.0f}, {1.0f, 0.75f, 0.2f, 0.95f});
+      previous = next;
+    }
+    if (drag.axis_locked) {
+      // The constraint: the great circle perpendicular to the axis, and the axis itself.
+      glm::vec3 n = glm::normalize(drag.axis_camera);
+      glm::vec3 u = glm::normalize(std::abs(n.z) < 0.9f ? glm::cross(n, glm::vec3(0, 0, 1)) : glm::cross(n, glm::vec3(1, 0, 0)));
+      glm::vec3 v = glm::cross(n, u);
+      constexpr int kSegments = 96;
+      for (int i = 0; i < kSegments; ++i) {
+        float a0 = glm::two_pi<float>() * i / kSegments, a1 = glm::two_pi<float>() * (i + 1) / kSegments;
+        glm::vec3 p0 = std::cos(a0) * u + std::sin(a0) * v, p1 = std::cos(a1) * u + std::sin(a1) * v;
+        if (p0.z < 0.0f && p1.z < 0.0f) continue;  // the back half is hidden by the ball
+        screen_lines_.segment({ball_to_window(glm::vec2(p0), ball), 0.0f}, {ball_to_window(glm::vec2(p1), ball), 0.0f},
+                              {0.3f, 1.0f, 0.5f, 0.8f});
+      }
+      screen_lines_.segment({ball_to_window(glm::vec2(-n), ball), 0.0f}, {ball_to_window(glm::vec2(n), ball), 0.0f},
+                            {0.3f, 1.0f, 0.5f, 0.8f});
+    }
+  }
+  glm::mat4 to_clip = glm::ortho(0.0f, static_cast<float>(std::max(window_size.x, 1)),
+                                 static_cast<float>(std::max(window_size.y, 1)), 0.0f, -1.0f, 1.0f);
+  line_renderer_.draw(screen_lines_, to_clip, false, 1.5f);
+}
+
+}  // namespace qv

@@ -1,0 +1,180 @@
+#include "platform/glfw_window.h"
+
+#include <cstdio>
+
+#include "render/gl_loader.h"
+// After glad: GLFW must not pull in the system GL header.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace qv {
+namespace {
+
+std::string& last_glfw_error() {
+  static std::string error;
+  return error;
+}
+
+void on_glfw_error(int code, const char* description) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " (GLFW error 0x%x)", code);
+  last_glfw_error() = std::string(description) + buf;
+}
+
+Modifiers mods_from(int glfw_mods) {
+  Modifiers m;
+  m.shift = (glfw_mods & GLFW_MOD_SHIFT) != 0;
+  m.ctrl = (glfw_mods & GLFW_MOD_CONTROL) != 0;
+  m.alt = (glfw_mods & GLFW_MOD_ALT) != 0;
+  return m;
+}
+
+std::string key_name(int key) {
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, static_cast<char>('a' + (key - GLFW_KEY_A)));
+  if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) return std::string(1, static_cast<char>('0' + (key - GLFW_KEY_0)));
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return "f" + std::to_string(1 + key - GLFW_KEY_F1);
+  if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9) return "kp" + std::to_string(key - GLFW_KEY_KP_0);
+  switch (key) {
+    case GLFW_KEY_ESCAPE: return "escape";
+    case GLFW_KEY_SPACE: return "space";
+    case GLFW_KEY_ENTER: return "enter";
+    case GLFW_KEY_TAB: return "tab";
+    case GLFW_KEY_BACKSPACE: return "backspace";
+    case GLFW_KEY_LEFT: return "left";
+    case GLFW_KEY_RIGHT: return "right";
+    case GLFW_KEY_UP: return "up";
+    case GLFW_KEY_DOWN: return "down";
+    case GLFW_KEY_HOME: return "home";
+    case GLFW_KEY_PAGE_UP: return "pageup";
+    case GLFW_KEY_PAGE_DOWN: return "pagedown";
+    case GLFW_KEY_MINUS: return "minus";
+    case GLFW_KEY_EQUAL: return "equal";
+    case GLFW_KEY_PERIOD: return "period";
+    case GLFW_KEY_SLASH: return "slash";
+    default: return "";
+  }
+}
+
+}  // namespace
+
+GlfwWindow* GlfwWindow::self(GLFWwindow* window) {
+  return static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));
+}
+
+InputEvent GlfwWindow::make_event(InputEvent::Type type) const {
+  InputEvent e;
+  e.type = type;
+  glfwGetCursorPos(window_, &e.x, &e.y);
+  e.time_s = glfwGetTime();
+  return e;
+}
+
+std::unique_ptr<GlfwWindow> GlfwWindow::create(int width, int height, const std::string& title,
+                                               std::string* error) {
+  glfwSetErrorCallback(on_glfw_error);
+  if (!glfwInit()) {
+    *error = "cannot open a window: " + last_glfw_error();
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window) {
+    *error = "cannot create an OpenGL 3.3 core window: " + last_glfw_error();
+    glfwTerminate();
+    return nullptr;
+  }
+  std::unique_ptr<GlfwWindow> result(new GlfwWindow());
+  result->window_ = window;
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  if (!load_gl_functions(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress), error)) return nullptr;
+  glfwSetWindowUserPointer(window, result.get());
+
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
+    GlfwWindow* s = self(w);
+    InputEvent e = s->make_event(action == GLFW_PRESS ? InputEvent::Type::press : InputEvent::Type::release);
+    e.button = button == GLFW_MOUSE_BUTTON_RIGHT    ? MouseButton::right
+               : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::middle
+                                                    : MouseButton::left;
+    e.mods = mods_from(mods);
+    s->events_.push_back(e);
+  });
+  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
+    GlfwWindow* s = self(w);
+    InputEvent e = s->make_event(InputEvent::Type::move);
+    e.x = x;
+    e.y = y;
+    s->events_.push_back(e);
+  });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
+    GlfwWindow* s = self(w);
+    InputEvent e = s->make_event(InputEvent::Type::scroll);
+    e.scroll_y = dy;
+    s->events_.push_back(e);
+  });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action == GLFW_RELEASE) return;
+    std::string name = key_name(key);
+    if (name.empty()) return;
+    GlfwWindow* s = self(w);
+    InputEvent e = s->make_event(InputEvent::Type::key);
+    e.key = name;
+    e.mods = mods_from(mods);
+    s->events_.push_back(e);
+  });
+  glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+    if (count < 1) return;
+    GlfwWindow* s = self(w);
+    InputEvent e = s->make_event(InputEvent::Type::drop);
+    e.path = paths[0];
+    s->events_.push_back(e);
+  });
+  glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int width, int height) {
+    GlfwWindow* s = self(w);
+    InputEvent e = s->make_event(InputEvent::Type::resize);
+    e.width = width;
+    e.height = height;
+    s->events_.push_back(e);
+  });
+  return result;
+}
+
+GlfwWindow::~GlfwWindow() {
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+const std::vector<InputEvent>& GlfwWindow::wait_events(double timeout_s) {
+  if (timeout_s > 0.0)
+    glfwWaitEventsTimeout(timeout_s);
+  else
+    glfwPollEvents();
+  delivered_.swap(events_);
+  events_.clear();
+  return delivered_;
+}
+
+bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_); }
+void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
+void GlfwWindow::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+double GlfwWindow::time_s() const { return glfwGetTime(); }
+
+glm::ivec2 GlfwWindow::window_size() const {
+  glm::ivec2 size;
+  glfwGetWindowSize(window_, &size.x, &size.y);
+  return size;
+}
+
+glm::ivec2 GlfwWindow::framebuffer_size() const {
+  glm::ivec2 size;
+  glfwGetFramebufferSize(window_, &size.x, &size.y);
+  return size;
+}
+
+}  // namespace qv

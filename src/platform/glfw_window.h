@@ -1,0 +1,47 @@
+// glfw_window.h: the interactive host: a GLFW window with an OpenGL 3.3 core context (4x MSAA), vsync,
+// and its input turned into InputEvents. GL is loaded through glfwGetProcAddress.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "platform/input_event.h"
+
+struct GLFWwindow;
+
+namespace qv {
+
+class GlfwWindow {
+ public:
+  // nullptr with one sentence in *error when there is no display or no GL 3.3.
+  static std::unique_ptr<GlfwWindow> create(int width, int height, const std::string& title, std::string* error);
+  ~GlfwWindow();
+  GlfwWindow(const GlfwWindow&) = delete;
+  GlfwWindow& operator=(const GlfwWindow&) = delete;
+
+  // Waits for input for at most timeout_s (0 = poll), then returns the events since the last call.
+  const std::vector<InputEvent>& wait_events(double timeout_s);
+  bool should_close() const;
+  void request_close();
+  void swap_buffers();
+  void set_title(const std::string& title);
+
+  glm::ivec2 window_size() const;       // window units: input coordinates
+  glm::ivec2 framebuffer_size() const;  // pixels: glViewport and screenshots (differs on HiDPI)
+  double time_s() const;
+  GLFWwindow* handle() const { return window_; }
+
+ private:
+  GlfwWindow() = default;
+  static GlfwWindow* self(GLFWwindow* window);
+  InputEvent make_event(InputEvent::Type type) const;
+
+  GLFWwindow* window_ = nullptr;
+  std::vector<InputEvent> events_;
+  std::vector<InputEvent> delivered_;
+};
+
+}  // namespace qv

@@ -1,0 +1,99 @@
+#include "platform/osmesa_context.h"
+
+#include <dlfcn.h>
+
+#include "render/gl_loader.h"
+// After glad, so osmesa.h's own #include <GL/gl.h> is skipped and glad's declarations are used.
+#include <GL/osmesa.h>
+
+namespace qv {
+namespace {
+
+// The OSMesa entry points, resolved once from the shared library.
+struct OsmesaLibrary {
+  using CreateContextAttribs = OSMesaContext (*)(const int*, OSMesaContext);
+  using MakeCurrent = GLboolean (*)(OSMesaContext, void*, GLenum, GLsizei, GLsizei);
+  using DestroyContext = void (*)(OSMesaContext);
+  using GetProcAddress = OSMESAproc (*)(const char*);
+
+  void* handle = nullptr;
+  CreateContextAttribs create_context_attribs = nullptr;
+  MakeCurrent make_current = nullptr;
+  DestroyContext destroy_context = nullptr;
+  GetProcAddress get_proc_address = nullptr;
+  std::string error;
+};
+
+const OsmesaLibrary& library() {
+  static const OsmesaLibrary lib = [] {
+    OsmesaLibrary l;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
+      l.handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      if (l.handle) break;
+    }
+    if (!l.handle) {
+      l.error = "headless rendering needs Mesa's OSMesa (libOSMesa.so.8, Debian package libosmesa6): " +
+                std::string(dlerror());
+      return l;
+    }
+    l.create_context_attribs =
+        reinterpret_cast<OsmesaLibrary::CreateContextAttribs>(dlsym(l.handle, "OSMesaCreateContextAttribs"));
+    l.make_current = reinterpret_cast<OsmesaLibrary::MakeCurrent>(dlsym(l.handle, "OSMesaMakeCurrent"));
+    l.destroy_context = reinterpret_cast<OsmesaLibrary::DestroyContext>(dlsym(l.handle, "OSMesaDestroyContext"));
+    l.get_proc_address = reinterpret_cast<OsmesaLibrary::GetProcAddress>(dlsym(l.handle, "OSMesaGetProcAddress"));
+    if (!l.create_context_attribs || !l.make_current || !l.destroy_context || !l.get_proc_address)
+      l.error = "libOSMesa lacks OSMesaCreateContextAttribs (Mesa 11.2 or newer is needed)";
+    return l;
+  }();
+  return lib;
+}
+
+GLADapiproc osmesa_proc(const char* name) {
+  return reinterpret_cast<GLADapiproc>(library().get_proc_address(name));
+}
+
+}  // namespace
+
+std::unique_ptr<OsmesaContext> OsmesaContext::create(int width, int height, std::string* error) {
+  const OsmesaLibrary& lib = library();
+  if (!lib.error.empty()) {
+    *error = lib.error;
+    return nullptr;
+  }
+  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
+                            OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                            OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  OSMesaContext context = lib.create_context_attribs(attributes, nullptr);
+  if (!context) {
+    *error = "OSMesa could not create an OpenGL 3.3 core context";
+    return nullptr;
+  }
+  std::unique_ptr<OsmesaContext> result(new OsmesaContext());
+  result->context_ = context;
+  if (!result->resize(width, height, error)) return nullptr;
+  if (!load_gl_functions(osmesa_proc, error)) return nullptr;
+  return result;
+}
+
+bool OsmesaContext::resize(int width, int height, std::string* error) {
+  if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
+    *error = "image size must be between 1x1 and 16384x16384, got " + std::to_string(width) + "x" +
+             std::to_string(height);
+    return false;
+  }
+  buffer_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+  if (!library().make_current(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width,
+                              height)) {
+    *error = "OSMesaMakeCurrent failed for " + std::to_string(width) + "x" + std::to_string(height);
+    return false;
+  }
+  width_ = width;
+  height_ = height;
+  return true;
+}
+
+OsmesaContext::~OsmesaContext() {
+  if (context_) library().destroy_context(static_cast<OSMesaContext>(context_));
+}
+
+}  // namespace qv

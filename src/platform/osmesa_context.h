@@ -1,0 +1,36 @@
+// osmesa_context.h: an offscreen OpenGL 3.3+ core context (Mesa OSMesa, llvmpipe) rendering into memory.
+// libOSMesa is opened with dlopen when the first context is made, so the windowed viewer never loads it,
+// and OSMesa (removed from Mesa 25.1) stays in this one file. GL is loaded through OSMesaGetProcAddress.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace qv {
+
+class OsmesaContext {
+ public:
+  // A current context with an RGBA8 colour buffer and a 24-bit depth buffer of width x height pixels, and
+  // the GL functions loaded. nullptr with a sentence in *error (no libOSMesa, no 3.3 core, 0x0 size).
+  static std::unique_ptr<OsmesaContext> create(int width, int height, std::string* error);
+  ~OsmesaContext();
+  OsmesaContext(const OsmesaContext&) = delete;
+  OsmesaContext& operator=(const OsmesaContext&) = delete;
+
+  bool resize(int width, int height, std::string* error);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // The colour buffer, RGBA8, rows bottom to top (GL's order). Valid after glFinish().
+  const std::uint8_t* pixels() const { return buffer_.data(); }
+
+ private:
+  OsmesaContext() = default;
+  void* context_ = nullptr;
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<std::uint8_t> buffer_;
+};
+
+}  // namespace qv

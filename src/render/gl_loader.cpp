@@ -1,0 +1,28 @@
+#include "render/gl_loader.h"
+
+namespace qv {
+
+bool load_gl_functions(GLADloadfunc get_proc_address, std::string* error) {
+  int version = gladLoadGL(get_proc_address);
+  if (version == 0) {
+    *error = "could not load OpenGL functions from the context";
+    return false;
+  }
+  int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+  if (major < 3 || (major == 3 && minor < 3)) {
+    *error = "OpenGL 3.3 core is required, the context offers " + std::to_string(major) + "." +
+             std::to_string(minor);
+    return false;
+  }
+  return true;
+}
+
+std::string gl_renderer_string() {
+  auto text = [](GLenum name) {
+    const GLubyte* s = glGetString(name);
+    return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+  };
+  return text(GL_RENDERER) + " | " + text(GL_VERSION);
+}
+
+}  // namespace qv

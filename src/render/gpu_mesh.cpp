@@ -1,0 +1,125 @@
+#include "render/gpu_mesh.h"
+
+#include <cstdint>
+#include <limits>
+
+namespace qv {
+namespace {
+
+GLuint make_buffer(GLenum target, const void* data, std::size_t bytes) {
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(target, buffer);
+  glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+  return buffer;
+}
+
+bool uses_mipmaps(int min_filter) {
+  return min_filter == GL_NEAREST_MIPMAP_NEAREST || min_filter == GL_LINEAR_MIPMAP_NEAREST ||
+         min_filter == GL_NEAREST_MIPMAP_LINEAR || min_filter == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+GLint valid_wrap(int wrap) {
+  return (wrap == GL_CLAMP_TO_EDGE || wrap == GL_MIRRORED_REPEAT) ? wrap : GL_REPEAT;
+}
+
+GLuint make_texture(const TextureImage& image) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               image.rgba.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, valid_wrap(image.wrap_s));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, valid_wrap(image.wrap_t));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, image.mag_filter == GL_NEAREST ? GL_NEAREST : GL_LINEAR);
+  int min_filter = image.min_filter;
+  if (!uses_mipmaps(min_filter) && min_filter != GL_NEAREST && min_filter != GL_LINEAR)
+    min_filter = GL_LINEAR_MIPMAP_LINEAR;
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+  if (uses_mipmaps(min_filter)) glGenerateMipmap(GL_TEXTURE_2D);
+  return texture;
+}
+
+}  // namespace
+
+void GpuMesh::upload(const MeshData& mesh) {
+  release();
+  vertex_count_ = mesh.positions.size();
+  triangle_count_ = mesh.indices.size() / 3;
+  if (vertex_count_ == 0 || mesh.indices.empty()) return;
+
+  glGenVertexArrays(1, &vao_);
+  glBindVertexArray(vao_);
+
+  auto attribute = [&](GLuint location, const void* data, std::size_t bytes, GLint components) {
+    buffers_.push_back(make_buffer(GL_ARRAY_BUFFER, data, bytes));
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+  };
+  attribute(0, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3), 3);
+  attribute(1, mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3), 3);
+  if (mesh.colors.size() == vertex_count_) {
+    attribute(2, mesh.colors.data(), mesh.colors.size() * sizeof(glm::vec4), 4);
+  } else {
+    glDisableVertexAttribArray(2);
+    glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
+  }
+  if (mesh.texcoords.size() == vertex_count_) {
+    attribute(3, mesh.texcoords.data(), mesh.texcoords.size() * sizeof(glm::vec2), 2);
+  } else {
+    glDisableVertexAttribArray(3);
+    glVertexAttrib2f(3, 0.0f, 0.0f);
+  }
+
+  // 16-bit indices halve index bandwidth; most models fit.
+  std::size_t index_size = sizeof(std::uint32_t);
+  if (vertex_count_ <= std::numeric_limits<std::uint16_t>::max()) {
+    std::vector<std::uint16_t> short_indices(mesh.indices.begin(), mesh.indices.end());
+    buffers_.push_back(make_buffer(GL_ELEMENT_ARRAY_BUFFER, short_indices.data(),
+                                   short_indices.size() * sizeof(std::uint16_t)));
+    index_type_ = GL_UNSIGNED_SHORT;
+    index_size = sizeof(std::uint16_t);
+  } else {
+    buffers_.push_back(make_buffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.data(),
+                                   mesh.indices.size() * sizeof(std::uint32_t)));
+    index_type_ = GL_UNSIGNED_INT;
+  }
+  glBindVertexArray(0);
+
+  for (const TextureImage& image : mesh.textures)
+    textures_.push_back(image.width > 0 && image.height > 0 ? make_texture(image) : 0);
+
+  auto add_submesh = [&](std::uint32_t first, std::uint32_t count, int material) {
+    GpuSubmesh sub;
+    sub.index_count = static_cast<GLsizei>(count);
+    sub.index_byte_offset = first * index_size;
+    if (material >= 0 && material < static_cast<int>(mesh.materials.size())) {
+      const Material& m = mesh.materials[static_cast<std::size_t>(material)];
+      sub.base_color_factor = m.base_color_factor;
+      sub.double_sided = m.double_sided;
+      if (m.base_color_texture >= 0 && m.base_color_texture < static_cast<int>(textures_.size()))
+        sub.texture = textures_[static_cast<std::size_t>(m.base_color_texture)];
+    }
+    if (sub.index_count > 0) submeshes_.push_back(sub);
+  };
+  if (mesh.submeshes.empty()) {
+    add_submesh(0, static_cast<std::uint32_t>(mesh.indices.size()), -1);
+  } else {
+    for (const Submesh& s : mesh.submeshes) add_submesh(s.first_index, s.index_count, s.material);
+  }
+}
+
+void GpuMesh::release() {
+  if (!buffers_.empty()) glDeleteBuffers(static_cast<GLsizei>(buffers_.size()), buffers_.data());
+  for (GLuint t : textures_)
+    if (t) glDeleteTextures(1, &t);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  buffers_.clear();
+  textures_.clear();
+  submeshes_.clear();
+  vao_ = 0;
+  vertex_count_ = triangle_count_ = 0;
+}
+
+}  // namespace qv

@@ -1,0 +1,44 @@
+// mesh_renderer.h: draws a GpuMesh with shaders/mesh.{vert,frag}. The model's rotation is not a matrix
+// here: orientation quaternions and pivots go to the vertex shader as uniforms (see mesh.vert).
+#pragma once
+
+#include <string>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "render/gpu_mesh.h"
+#include "render/shader_program.h"
+
+namespace qv {
+
+struct MeshDrawParams {
+  glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};    // unit; applied about `pivot`
+  glm::vec3 pivot{0.0f};                             // world units
+  glm::quat axis_rotation{1.0f, 0.0f, 0.0f, 0.0f};  // unit; applied after, about `axis_pivot`
+  glm::vec3 axis_pivot{0.0f};
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  glm::vec3 eye_world{0.0f, 0.0f, 1.0f};
+  glm::vec3 light_dir_world{0.0f, 0.0f, 1.0f};  // unit, towards the light
+};
+
+class MeshRenderer {
+ public:
+  bool init(std::string* error);
+  // Draws into the bound framebuffer with depth test on and back faces culled for single-sided materials.
+  void draw(const GpuMesh& mesh, const MeshDrawParams& params) const;
+  const ShaderProgram& program() const { return program_; }
+  void release() { program_ = ShaderProgram(); }  // needs the context current
+
+ private:
+  ShaderProgram program_;
+  GLint u_orientation_ = -1, u_pivot_ = -1, u_axis_rotation_ = -1, u_axis_pivot_ = -1;
+  GLint u_view_ = -1, u_projection_ = -1, u_eye_world_ = -1, u_light_dir_world_ = -1;
+  GLint u_base_color_factor_ = -1, u_has_texture_ = -1, u_base_color_texture_ = -1;
+};
+
+// glm::quat as the shader's vec4 (x, y, z, w).
+inline glm::vec4 quat_as_xyzw(const glm::quat& q) { return {q.x, q.y, q.z, q.w}; }
+
+}  // namespace qv
