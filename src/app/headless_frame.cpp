@@ -2,7 +2,9 @@
 
 #include <cstring>
 
+#include "app/imgui_layer.h"
 #include "app/viewer.h"
+#include "app/viewer_panels.h"
 #include "platform/osmesa_context.h"
 #include "render/gl_loader.h"
 
@@ -40,12 +42,29 @@ HeadlessResult render_headless(const std::string& model_path, const HeadlessOpti
   viewer.camera_state().zoom = options.zoom;
   if (options.orientation) viewer.trackball().set_orientation(glm::quat(*options.orientation));
 
-  viewer.frame(0.0, size, size);
+  ImGuiLayer ui;
+  if (options.ui && !ui.init(nullptr, "", &error)) {
+    result.error = error;
+    result.exit_code = 1;
+    return result;
+  }
+  // ImGui sizes auto-resizing windows from the previous frame's contents: draw a few frames and keep the
+  // last, so the picture is the settled layout.
+  const int frames = options.ui ? 3 : 1;
+  for (int i = 0; i < frames; ++i) {
+    viewer.frame(0.0, size, size);
+    if (options.ui) {
+      ui.begin_frame(size, glm::vec2(1.0f), 1.0f / 60.0f);
+      draw_viewer_panels(viewer, 0.0f);
+      ui.end_frame_and_draw();
+    }
+  }
   glFinish();
 
   result.image = make_image(size.x, size.y);
   std::memcpy(result.image.rgba.data(), context->pixels(), result.image.rgba.size());
   flip_rows(result.image);  // GL rows run bottom to top
+  ui.shutdown();
   viewer.shutdown_gl();
   return result;
 }

@@ -1,4 +1,3 @@
-# mesh: the plain data gltf/ produces and render/ consumes (header only, GLM only).
-add_library(mesh INTERFACE)
-target_include_directories(mesh INTERFACE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(mesh INTERFACE glm::glm)
+# mesh: the plain data gltf/ produces and render/ consumes, and the procedural shapes (GLM only).
+quatview_module(mesh)
+target_link_libraries(mesh PUBLIC glm::glm)

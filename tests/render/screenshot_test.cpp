@@ -1,0 +1,76 @@
+// Screenshot tests: `quatview render`'s picture (render_headless, the same Viewer::frame as the window)
+// against goldens in tests/render/goldens/, with the Mesa-update-proof tolerance of image_compare.h.
+// Regenerate a golden: QUATVIEW_UPDATE_GOLDENS=1 build/tests/render/render_tests --gtest_filter=Screenshot*
+// and look at the PNG before committing it.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/headless_frame.h"
+#include "math/rotation_spec.h"
+#include "support/golden_image.h"
+
+namespace qv {
+namespace {
+
+const std::string kGoldens = QUATVIEW_GOLDEN_DIR;
+const std::string kSamples = QUATVIEW_SAMPLES_DIR;
+const std::string kBundled = QUATVIEW_BUNDLED_MODEL;
+
+void expect_render_matches(const std::string& model, const std::string& golden, const std::string& spec = "",
+                           HeadlessOptions options = {}) {
+  options.size = {400, 300};
+  options.size_given = true;
+  if (!spec.empty()) {
+    RotationSpecResult parsed = parse_rotation_spec(spec);
+    ASSERT_TRUE(parsed.rotation) << parsed.error;
+    options.orientation = parsed.rotation;
+  }
+  HeadlessResult result = render_headless(model, options);
+  ASSERT_TRUE(result.error.empty()) << result.error;
+  EXPECT_TRUE(matches_golden(result.image, kGoldens + "/" + golden + ".png", result.renderer));
+}
+
+// --- The bundled aircraft at several orientations: its front, top and sides are all distinct ---
+TEST(ScreenshotBundled, Front) { expect_render_matches(kBundled, "plane_front"); }
+TEST(ScreenshotBundled, QuarterTurnAboutY) { expect_render_matches(kBundled, "plane_yaw90", "axis:0,1,0:90"); }
+TEST(ScreenshotBundled, FromAbove) { expect_render_matches(kBundled, "plane_top", "axis:1,0,0:90"); }
+TEST(ScreenshotBundled, Oblique) { expect_render_matches(kBundled, "plane_oblique", "euler:ZXY:30,20,10"); }
+TEST(ScreenshotBundled, WithTrackballOverlay) {
+  HeadlessOptions options;
+  options.overlay = true;
+  expect_render_matches(kBundled, "plane_overlay", "axis:1,1,0:35", options);
+}
+
+// --- The Khronos samples: every container and feature they exercise ---
+const char* kOblique = "euler:YXZ:35,-25,0";
+TEST(ScreenshotSamples, BoxGltf) { expect_render_matches(kSamples + "/Box/glTF/Box.gltf", "box", kOblique); }
+TEST(ScreenshotSamples, BoxEmbeddedLooksLikeBoxGltf) {
+  expect_render_matches(kSamples + "/Box/glTF-Embedded/Box.gltf", "box", kOblique);
+}
+TEST(ScreenshotSamples, BoxBinaryLooksLikeBoxGltf) {
+  expect_render_matches(kSamples + "/Box/glTF-Binary/Box.glb", "box", kOblique);
+}
+TEST(ScreenshotSamples, BoxInterleaved) {
+  expect_render_matches(kSamples + "/BoxInterleaved/glTF/BoxInterleaved.gltf", "box_interleaved", kOblique);
+}
+TEST(ScreenshotSamples, BoxTextured) {
+  expect_render_matches(kSamples + "/BoxTextured/glTF/BoxTextured.gltf", "box_textured", kOblique);
+}
+TEST(ScreenshotSamples, BoxTexturedBinaryLooksLikeGltf) {
+  expect_render_matches(kSamples + "/BoxTextured/glTF-Binary/BoxTextured.glb", "box_textured", kOblique);
+}
+TEST(ScreenshotSamples, Duck) { expect_render_matches(kSamples + "/Duck/glTF/Duck.gltf", "duck", "axis:0,1,0:-30"); }
+TEST(ScreenshotSamples, DuckBinaryLooksLikeGltf) {
+  expect_render_matches(kSamples + "/Duck/glTF-Binary/Duck.glb", "duck", "axis:0,1,0:-30");
+}
+TEST(ScreenshotSamples, DamagedHelmet) {
+  expect_render_matches(kSamples + "/DamagedHelmet/glTF-Binary/DamagedHelmet.glb", "damaged_helmet");
+}
+TEST(ScreenshotSamples, Triangle) { expect_render_matches(kSamples + "/Triangle/glTF/Triangle.gltf", "triangle"); }
+TEST(ScreenshotSamples, TriangleWithoutIndicesLooksLikeTriangle) {
+  expect_render_matches(kSamples + "/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf", "triangle");
+}
+
+}  // namespace
+}  // namespace qv
