@@ -252,12 +252,18 @@ void Viewer::update_trackball_geometry(glm::ivec2 window_size) {
   }
 }
 
+void Viewer::fit_trackball(glm::ivec2 window_size, bool keep_managing) {
+  camera_view_ = frame_camera(bounds_, camera_state_, window_size);
+  update_trackball_geometry(window_size);
+  manage_ball_ = keep_managing;
+}
+
 void Viewer::frame(double t_s, glm::ivec2 window_size, glm::ivec2 framebuffer_size) {
   if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
   window_size_ = window_size;
 
   camera_view_ = frame_camera(bounds_, camera_state_, window_size);
-  update_trackball_geometry(window_size);
+  if (manage_ball_) update_trackball_geometry(window_size);
   trackball_.update(t_s);
 
   AxisDemoSettings& demo = settings_.axis_demo;

@@ -106,6 +106,9 @@ class Viewer {
   // The model drawn again with these orientations (ghost copies: the interpolation comparison).
   std::vector<glm::quat>& ghost_orientations() { return ghosts_; }
   glm::quat axis_demo_rotation() const;
+  // Frames the camera for window_size and fits the ball to the model, as frame() does, then (manage =
+  // false) leaves the ball alone: an event script replayed headless owns its geometry from here on.
+  void fit_trackball(glm::ivec2 window_size, bool keep_managing);
 
  private:
   void apply_model_result(LoadResult result, const std::string& path);
@@ -134,6 +137,7 @@ class Viewer {
   std::string status_;
   glm::vec3 pivot_{0.0f};
 
+  bool manage_ball_ = true;
   bool gl_ready_ = false;
   bool dirty_ = true;
   bool panning_ = false;

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# drive_window.sh QUATVIEW MODEL OUT.png DX DY: runs the viewer in a fresh Xvfb, drags the left button from
+# the window centre by (DX, DY) pixels with xdotool (DX = DY = 0: no drag), and leaves the last frame in
+# OUT.png (the viewer's --screenshot-on-exit).
+set -euo pipefail
+if [ "${1:-}" != --inside-xvfb ]; then
+  exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inside-xvfb "$@"
+fi
+shift
+quatview=$1 model=$2 out=$3 dx=$4 dy=$5
+"$quatview" "$model" --size 640x480 --exit-after 5 --screenshot-on-exit "$out" &
+pid=$!
+wid=$(timeout 10 xdotool search --sync --onlyvisible --name '^quatview' | head -n 1)
+sleep 1
+if [ "$dx" != 0 ] || [ "$dy" != 0 ]; then
+  xdotool mousemove --window "$wid" 320 240 mousedown 1
+  for i in 1 2 3 4 5 6 7 8 9 10; do
+    xdotool mousemove --window "$wid" $((320 + dx * i / 10)) $((240 + dy * i / 10))
+    sleep 0.03
+  done
+  xdotool mouseup 1
+fi
+wait "$pid"
