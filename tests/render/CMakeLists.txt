@@ -1,10 +1,12 @@
 # Render tests run headless through OSMesa: the vertex shader against the CPU composite (transform
 # feedback), drawing basics, and screenshot tests against goldens in tests/render/goldens/.
 add_executable(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/shader_rotation_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/draw_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/draw_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/replay_screenshot_test.cpp)
 target_link_libraries(render_tests PRIVATE app test_support GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE
   QUATVIEW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
   QUATVIEW_SAMPLES_DIR="${QUATVIEW_SAMPLES_DIR}"
+  QUATVIEW_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
   QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb")
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)

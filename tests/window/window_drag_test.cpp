@@ -54,9 +54,9 @@ Image run_window(const std::string& name, int dx, int dy) {
 
 TEST(Window, OpensShowsTheModelAndADragRightTurnsTheNoseRight) {
   Image still = run_window("window_still.png", 0, 0);
-  Image dragged = run_window("window_dragged.png", 120, 0);
-  ASSERT_EQ(still.width, 640);
-  ASSERT_EQ(dragged.width, 640);
+  Image dragged = run_window("window_dragged.png", 200, 0);
+  ASSERT_EQ(still.width, 1280);
+  ASSERT_EQ(dragged.width, 1280);
   RedBlob before = red_pixels(still), after = red_pixels(dragged);
   ASSERT_GT(before.pixels, 500) << "the model is not visible in the window";
   ASSERT_GT(after.pixels, 500);

@@ -1,0 +1,33 @@
+// rotation_report.h: one rotation in every representation, as JSON members or as a text table. Shared by
+// `quatview rotation` and the viewer's STATE.json, so the keys are one contract:
+//   quat_wxyz    [w, x, y, z], the canonical sign (w >= 0)
+//   axis         unit [x, y, z]; (1, 0, 0) for the identity, where the axis is undefined
+//   angle_deg    in [0, 180]
+//   rotvec       axis * angle, radians
+//   matrix       3 rows of 3, row-major, acting on column vectors (v' = R v)
+//   euler        {"XYZ": [a, b, c], ...}: all 24 conventions of math/euler.h, degrees
+//   gimbal_lock  {"XYZ": false, ...}: the same 24 keys; true where the middle angle is singular and the
+//                third angle was set to 0
+//   checks       {"quat_norm": |q|, "orthogonality_error": ||R R^T - I|| (Frobenius), "det": det R}
+// Numbers are %.17g, so they parse back to the same doubles. Never a NaN: a non-finite or zero input
+// quaternion is reported as the identity (callers validate user input before this).
+#pragma once
+
+#include <ostream>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "json/json_writer.h"
+
+namespace qv {
+
+// Writes the members above into the object the caller has opened.
+void write_rotation_report(JsonWriter& json, const glm::dquat& q);
+
+// The same content as an aligned text table, one representation per line (matrix: three lines).
+void write_rotation_table(std::ostream& out, const glm::dquat& q);
+
+// "%.17g": the shortest-safe text for a double that parses back to the same value.
+std::string format_double(double value);
+
+}  // namespace qv

@@ -1,0 +1,99 @@
+#include "app/trackball_state_json.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "app/rotation_report.h"
+
+namespace qv {
+namespace {
+
+void vec2(JsonWriter& json, const char* key, glm::vec2 v) {
+  const double values[2] = {v.x, v.y};
+  json.key(key).numbers(values, 2);
+}
+
+void vec3(JsonWriter& json, const char* key, glm::dvec3 v) {
+  const double values[3] = {v.x, v.y, v.z};
+  json.key(key).numbers(values, 3);
+}
+
+void write_orientation(JsonWriter& json, const glm::quat& q) {
+  json.key("orientation").begin_object();
+  write_rotation_report(json, glm::dquat(q));  // the keys of `quatview rotation convert --json`
+  json.end_object();
+}
+
+}  // namespace
+
+void write_trackball_state(JsonWriter& json, const Trackball& tb, double time_s) {
+  const TrackballSettings& s = tb.settings();
+  json.begin_object();
+  json.key("time_s").value(time_s);
+  write_orientation(json, tb.orientation());
+  vec2(json, "window_size", tb.viewport());
+  json.key("ball").begin_object();
+  vec2(json, "center_px", tb.ball().center_px);
+  vec2(json, "radius_px", tb.ball().radius_px);
+  json.end_object();
+
+  // The same keys and names as an event script's "set" line, so this object can be pasted into one.
+  json.key("settings").begin_object();
+  json.key("variant").value(name_of(s.mode));
+  json.key("angle").value(name_of(s.angle));
+  json.key("surface").value(name_of(s.surface));
+  json.key("ball").value(name_of(s.ball));
+  json.key("radius_fraction").value_float(s.radius_fraction);
+  json.key("gain").value_float(s.gain);
+  json.key("spin").value(s.spin);
+  json.key("half_life_s").value_float(s.spin_half_life_s);
+  json.key("max_spin_deg_s").value_float(s.max_spin_deg_s);
+  json.key("snap_deg").value_float(s.snap_deg);
+  json.key("frame").value(name_of(s.frame));
+  json.key("snap_duration_s").value_float(s.snap_duration_s);
+  json.end_object();
+
+  json.key("dragging").value(tb.dragging());
+  json.key("snapping").value(tb.snapping());
+  json.key("spinning").value(tb.spinning());
+  const double speed = tb.spin_speed_rad_s();
+  const glm::dvec3 axis(tb.spin_axis());
+  json.key("spin").begin_object();
+  json.key("frame").value(name_of(tb.spin_frame()));
+  vec3(json, "axis", axis);
+  json.key("speed_rad_s").value(speed);
+  json.key("speed_deg_s").value(speed * 180.0 / 3.14159265358979323846);
+  vec3(json, "angular_velocity_rad_s", axis * speed);
+  json.end_object();
+  json.key("undo_depth").value(static_cast<unsigned long long>(tb.undo_depth()));
+  json.key("redo_depth").value(static_cast<unsigned long long>(tb.redo_depth()));
+  json.end_object();
+}
+
+std::string trackball_state_json(const Trackball& trackball, double time_s) {
+  JsonWriter json(true);
+  write_trackball_state(json, trackball, time_s);
+  return json.str();
+}
+
+bool write_trackball_state_file(const std::string& path, const Trackball& trackball, double time_s,
+                                std::string* error) {
+  const std::string text = trackball_state_json(trackball, time_s);
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) {
+    if (error) *error = path + ": cannot write STATE.json (" + std::strerror(errno) + ")";
+    return false;
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) {
+    if (error) *error = path + ": writing STATE.json failed";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace qv

@@ -1,0 +1,17 @@
+// decode_texture.h: PNG or JPEG bytes to an RGBA8 TextureImage (stb_image), with the size checked from
+// the header before any pixel is decoded, so a 58-byte PNG that claims 100000 x 100000 pixels costs
+// nothing. Failures are a sentence for a warning; the caller keeps the mesh. No tinygltf here.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "mesh/mesh_data.h"
+
+namespace qv {
+
+bool decode_texture(const std::uint8_t* bytes, std::size_t size, std::uint64_t max_pixels, TextureImage* image,
+                    std::string* error);
+
+}  // namespace qv

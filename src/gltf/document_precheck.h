@@ -1,0 +1,36 @@
+// document_precheck.h: checks made on the glTF JSON before tinygltf sees it, for what tinygltf does
+// badly or not at all: nesting depth (our parser refuses deep documents instead of recursing),
+// asset.version, extensionsRequired (the unsupported one is named), buffer sizes against the byte cap
+// (so no allocation is made for a "byteLength": 1e15), and every buffer and image URI against the
+// model's folder and the data-URI rules. No tinygltf here: src/json parses the text.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gltf/glb_container.h"
+#include "gltf/load_options.h"
+#include "gltf/model_folder.h"
+
+namespace qv {
+
+struct DocumentFacts {
+  std::vector<std::string> extensions_used;
+  std::vector<std::string> extensions_required;
+  std::string generator;
+  std::uint64_t buffer_bytes = 0;  // sum of buffers[].byteLength
+  bool has_data_uri_buffers = false;
+};
+
+// Extensions whose data quatview reads (and so may be required).
+bool is_supported_extension(const std::string& name);
+
+// `glb` is nullptr for a .gltf. `budget_bytes` is what the byte cap leaves after the model file itself.
+// Returns false with the error (without the file name) or true, appending warnings.
+bool precheck_document(std::string_view json, const GlbChunks* glb, const ModelFolder& folder,
+                       std::uint64_t budget_bytes, DocumentFacts* facts, std::vector<std::string>* warnings,
+                       std::string* error);
+
+}  // namespace qv

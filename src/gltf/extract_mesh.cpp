@@ -1,0 +1,250 @@
+#include "gltf/extract_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "gltf/decode_texture.h"
+#include "gltf/generate_normals.h"
+
+namespace qv {
+namespace {
+
+std::string str(std::uint64_t value) { return std::to_string(value); }
+
+bool cancelled(const LoadOptions& options) { return options.cancel && options.cancel->load(); }
+
+// Triangle-list indices (relative to the primitive) from the primitive's elements.
+void triangulate(int mode, const std::vector<std::uint32_t>& elements, std::uint32_t* out) {
+  const size_t n = elements.size();
+  size_t k = 0;
+  if (mode == kModeTriangleStrip) {
+    for (size_t i = 0; i + 2 < n; ++i) {
+      // Odd triangles of a strip swap their first two vertices to keep the winding (spec 3.7.2.1).
+      const bool odd = i % 2 == 1;
+      out[k++] = elements[odd ? i + 1 : i];
+      out[k++] = elements[odd ? i : i + 1];
+      out[k++] = elements[i + 2];
+    }
+  } else {  // fan
+    for (size_t i = 1; i + 1 < n; ++i) {
+      out[k++] = elements[0];
+      out[k++] = elements[i];
+      out[k++] = elements[i + 1];
+    }
+  }
+}
+
+}  // namespace
+
+bool extract_geometry(const tinygltf::Model& model, const ModelPlan& plan, const LoadOptions& options,
+                      const std::function<void(float)>& progress, MeshData* mesh, int* drawn_primitives,
+                      std::string* error) {
+  (void)model;
+  mesh->positions.reserve(plan.total_vertices);
+  mesh->normals.reserve(plan.total_vertices);
+  if (plan.any_color) mesh->colors.reserve(plan.total_vertices);
+  if (plan.any_texcoord) mesh->texcoords.reserve(plan.total_vertices);
+  mesh->indices.reserve(plan.total_indices);
+  *drawn_primitives = 0;
+  std::vector<std::uint32_t> elements;  // strips and fans only
+
+  for (const MeshInstance& instance : plan.instances) {
+    const glm::mat4& world = instance.world;
+    const bool identity = world == glm::mat4(1.0f);
+    const glm::mat3 linear(world);
+    const float determinant = glm::determinant(linear);
+    glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
+    // A singular node (scale 0) has no inverse; its normals keep the linear part's direction.
+    if (!std::isfinite(determinant) || determinant == 0.0f) normal_matrix = linear;
+    const bool flip = determinant < 0.0f;
+
+    for (const PrimitivePlan& primitive : plan.meshes[size_t(instance.mesh)]) {
+      if (primitive.triangle_count == 0) continue;
+      if (cancelled(options)) {
+        *error = "loading cancelled";
+        return false;
+      }
+      const std::string where = primitive.where + " (node " + std::to_string(instance.node) + ")";
+      const size_t base = mesh->positions.size();
+      const size_t n = size_t(primitive.vertex_count);
+
+      // --- vertices, straight into the output ---
+      mesh->positions.resize(base + n);
+      glm::vec3* positions = mesh->positions.data() + base;
+      read_floats(primitive.position, 3, 0.0f, &positions[0].x);
+      for (size_t i = 0; i < n; ++i) {
+        if (!identity) positions[i] = glm::vec3(world * glm::vec4(positions[i], 1.0f));
+        if (!std::isfinite(positions[i].x) || !std::isfinite(positions[i].y) || !std::isfinite(positions[i].z)) {
+          *error = where + ".attributes.POSITION: element " + str(i) + " is not finite";
+          return false;
+        }
+      }
+      mesh->normals.resize(base + n);
+      glm::vec3* normals = mesh->normals.data() + base;
+      const bool has_normals = primitive.normal.count > 0;
+      if (has_normals) {
+        read_floats(primitive.normal, 3, 0.0f, &normals[0].x);
+        for (size_t i = 0; i < n; ++i) normals[i] = safe_normalize(identity ? normals[i] : normal_matrix * normals[i]);
+      }
+      if (plan.any_color) {
+        mesh->colors.resize(base + n, glm::vec4(1.0f));
+        if (primitive.color.count) read_floats(primitive.color, 4, 1.0f, &mesh->colors[base].x);
+      }
+      if (plan.any_texcoord) {
+        mesh->texcoords.resize(base + n, glm::vec2(0.0f));
+        if (primitive.texcoord.count) read_floats(primitive.texcoord, 2, 0.0f, &mesh->texcoords[base].x);
+      }
+
+      // --- indices (relative to base until the end) ---
+      const size_t first_index = mesh->indices.size();
+      const size_t index_count = size_t(primitive.triangle_count) * 3;
+      const size_t element_count = size_t(primitive.element_count);
+      std::uint32_t* raw = nullptr;
+      if (primitive.mode == kModeTriangles) {
+        mesh->indices.resize(first_index + std::max(index_count, element_count));
+        raw = mesh->indices.data() + first_index;
+      } else {
+        elements.resize(element_count);
+        raw = elements.data();
+      }
+      if (primitive.indexed) {
+        read_indices(primitive.indices, raw);
+        for (size_t i = 0; i < element_count; ++i) {
+          if (raw[i] >= n) {
+            *error = primitive.where + ".indices: index " + str(raw[i]) + " at position " + str(i) +
+                     " is not below the vertex count " + str(n);
+            return false;
+          }
+        }
+      } else {
+        std::iota(raw, raw + element_count, 0u);
+      }
+      if (primitive.mode != kModeTriangles) {
+        mesh->indices.resize(first_index + index_count);
+        triangulate(primitive.mode, elements, mesh->indices.data() + first_index);
+      }
+      mesh->indices.resize(first_index + index_count);  // drops a TRIANGLES tail that is not a triangle
+      std::uint32_t* indices = mesh->indices.data() + first_index;
+      if (flip) {
+        for (size_t t = 0; t < index_count; t += 3) std::swap(indices[t + 1], indices[t + 2]);
+      }
+
+      // --- normals the file does not have ---
+      if (!has_normals && options.missing_normals == NormalMode::flat) {
+        // Unshare: every corner becomes its own vertex, so each face keeps its own normal.
+        const std::vector<glm::vec3> shared(positions, positions + n);
+        std::vector<glm::vec4> shared_colors;
+        std::vector<glm::vec2> shared_texcoords;
+        if (plan.any_color) shared_colors.assign(mesh->colors.begin() + base, mesh->colors.end());
+        if (plan.any_texcoord) shared_texcoords.assign(mesh->texcoords.begin() + base, mesh->texcoords.end());
+        mesh->positions.resize(base + index_count);
+        mesh->normals.resize(base + index_count);
+        if (plan.any_color) mesh->colors.resize(base + index_count);
+        if (plan.any_texcoord) mesh->texcoords.resize(base + index_count);
+        for (size_t k = 0; k < index_count; ++k) {
+          const std::uint32_t v = indices[k];
+          mesh->positions[base + k] = shared[v];
+          if (plan.any_color) mesh->colors[base + k] = shared_colors[v];
+          if (plan.any_texcoord) mesh->texcoords[base + k] = shared_texcoords[v];
+          indices[k] = std::uint32_t(k);
+        }
+        for (size_t k = 0; k < index_count; k += 3) {
+          const glm::vec3 face = face_normal(mesh->positions[base + k], mesh->positions[base + k + 1],
+                                             mesh->positions[base + k + 2]);
+          mesh->normals[base + k] = mesh->normals[base + k + 1] = mesh->normals[base + k + 2] = face;
+        }
+      } else if (!has_normals) {
+        smooth_normals(positions, n, indices, index_count, normals);
+      }
+      for (size_t k = 0; k < index_count; ++k) indices[k] += std::uint32_t(base);
+
+      mesh->submeshes.push_back({std::uint32_t(first_index), std::uint32_t(index_count), primitive.material});
+      ++*drawn_primitives;
+      if (progress && plan.total_indices) progress(float(double(mesh->indices.size()) / double(plan.total_indices)));
+    }
+  }
+  return true;
+}
+
+void extract_materials(const tinygltf::Model& model, const LoadOptions& options, MeshData* mesh,
+                       std::vector<std::string>* warnings) {
+  std::map<int, int> decoded;  // glTF texture -> MeshData texture, or -1 when it failed
+  for (size_t m = 0; m < model.materials.size(); ++m) {
+    const tinygltf::Material& source = model.materials[m];
+    Material material;
+    material.name = source.name;
+    material.double_sided = source.doubleSided;
+    const auto& factor = source.pbrMetallicRoughness.baseColorFactor;  // 4 finite numbers (validated)
+    material.base_color_factor = glm::vec4(float(factor[0]), float(factor[1]), float(factor[2]), float(factor[3]));
+    const tinygltf::TextureInfo& info = source.pbrMetallicRoughness.baseColorTexture;
+    const std::string where = "materials[" + str(m) + "].pbrMetallicRoughness.baseColorTexture";
+    if (info.index >= 0 && options.load_textures) {
+      if (info.texCoord != 0) {
+        warnings->push_back(where + " uses TEXCOORD_" + std::to_string(info.texCoord) +
+                            "; only TEXCOORD_0 is read, drawn untextured");
+      } else if (auto found = decoded.find(info.index); found != decoded.end()) {
+        material.base_color_texture = found->second;
+      } else {
+        int& slot = decoded[info.index];
+        slot = -1;
+        std::string why;
+        TextureImage image;
+        if (size_t(info.index) >= model.textures.size()) {
+          why = "texture " + std::to_string(info.index) + " does not exist (" + str(model.textures.size()) +
+                " textures)";
+        } else {
+          const tinygltf::Texture& texture = model.textures[size_t(info.index)];
+          if (texture.source < 0 || size_t(texture.source) >= model.images.size()) {
+            why = "textures[" + std::to_string(info.index) + "].source: image " + std::to_string(texture.source) +
+                  " does not exist (" + str(model.images.size()) + " images)";
+          } else {
+            const tinygltf::Image& source_image = model.images[size_t(texture.source)];
+            const std::uint8_t* bytes = source_image.image.data();
+            size_t size = source_image.image.size();
+            if (source_image.bufferView >= 0) {
+              bytes = buffer_view_bytes(model, source_image.bufferView, &size);
+            }
+            if (!bytes || size == 0) {
+              why = "images[" + std::to_string(texture.source) + "] could not be read";
+            } else if (decode_texture(bytes, size, options.max_texture_pixels, &image, &why)) {
+              why.clear();
+            } else {
+              why = "images[" + std::to_string(texture.source) + "]: " + why;
+            }
+            if (why.empty() && texture.sampler >= 0) {
+              if (size_t(texture.sampler) >= model.samplers.size()) {
+                warnings->push_back("textures[" + std::to_string(info.index) + "].sampler " +
+                                    std::to_string(texture.sampler) + " does not exist; default sampling");
+              } else {
+                const tinygltf::Sampler& sampler = model.samplers[size_t(texture.sampler)];
+                auto wrap_ok = [](int w) { return w == 10497 || w == 33071 || w == 33648; };
+                auto mag_ok = [](int f) { return f == 9728 || f == 9729; };
+                auto min_ok = [](int f) { return f == 9728 || f == 9729 || (f >= 9984 && f <= 9987); };
+                if (wrap_ok(sampler.wrapS)) image.wrap_s = sampler.wrapS;
+                if (wrap_ok(sampler.wrapT)) image.wrap_t = sampler.wrapT;
+                if (mag_ok(sampler.magFilter)) image.mag_filter = sampler.magFilter;
+                if (min_ok(sampler.minFilter)) image.min_filter = sampler.minFilter;
+              }
+            }
+          }
+        }
+        if (why.empty()) {
+          slot = int(mesh->textures.size());
+          mesh->textures.push_back(std::move(image));
+          material.base_color_texture = slot;
+        } else {
+          warnings->push_back(where + ": " + why + "; drawn untextured");
+        }
+      }
+    }
+    mesh->materials.push_back(std::move(material));
+  }
+}
+
+}  // namespace qv

@@ -1,0 +1,34 @@
+// extract_mesh.h: follows a ModelPlan (validate_model.h) to fill MeshData: each mesh instance's
+// primitives are read straight into the output arrays (reserved once from the plan's totals),
+// transformed to world space (normals by the inverse transpose), triangulated (strips and fans become
+// lists), flipped to counter-clockwise where a node's determinant is negative, and given normals where
+// the file has none. Index values are checked against the vertex count as they are copied.
+// Then materials, and the base-colour textures, each of which may fail alone with a warning.
+// Internal to gltf/: includes tinygltf.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "gltf/load_options.h"
+#include "gltf/validate_model.h"
+#include "mesh/mesh_data.h"
+
+namespace qv {
+
+// `progress` gets the fraction of triangles done, in [0, 1]. Returns false with an error (bad index,
+// non-finite position, cancelled). `drawn_primitives` counts primitive instances that gave triangles.
+bool extract_geometry(const tinygltf::Model& model, const ModelPlan& plan, const LoadOptions& options,
+                      const std::function<void(float)>& progress, MeshData* mesh, int* drawn_primitives,
+                      std::string* error);
+
+// MeshData::materials from the file's materials (1:1), and MeshData::textures from the base-colour
+// textures that decode. Never fails: a texture that cannot be used is a warning.
+void extract_materials(const tinygltf::Model& model, const LoadOptions& options, MeshData* mesh,
+                       std::vector<std::string>* warnings);
+
+}  // namespace qv

@@ -1,0 +1,166 @@
+#include "gltf/load_model.h"
+
+#include <cmath>
+#include <exception>
+#include <new>
+
+#include "gltf/document_precheck.h"
+#include "gltf/extract_mesh.h"
+#include "gltf/glb_container.h"
+#include "gltf/model_folder.h"
+#include "gltf/tinygltf_parse.h"
+#include "gltf/validate_model.h"
+#include "mesh/mesh_bounds.h"
+
+namespace qv {
+namespace {
+
+// Progress milestones: parsing takes about as long as extraction for a big binary model.
+constexpr float kParsed = 0.45f;
+constexpr float kValidated = 0.5f;
+constexpr float kExtracted = 0.95f;
+
+std::string folder_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+void report(const LoadOptions& options, float fraction) {
+  if (options.progress) options.progress(fraction);
+}
+
+bool cancelled(const LoadOptions& options) { return options.cancel && options.cancel->load(); }
+
+void summarise_document(const tinygltf::Model& model, ModelSummary* summary) {
+  summary->scene_count = int(model.scenes.size());
+  summary->node_count = int(model.nodes.size());
+  summary->mesh_count = int(model.meshes.size());
+  summary->primitive_count = 0;
+  for (const tinygltf::Mesh& mesh : model.meshes) summary->primitive_count += int(mesh.primitives.size());
+  summary->material_count = int(model.materials.size());
+  summary->texture_count = int(model.textures.size());
+  summary->image_count = int(model.images.size());
+  for (const tinygltf::Camera& camera : model.cameras) {
+    CameraSummary out;
+    out.name = camera.name;
+    out.type = camera.type;
+    if (camera.type == "perspective") {
+      out.yfov_deg = camera.perspective.yfov * 180.0 / M_PI;
+      out.aspect_ratio = camera.perspective.aspectRatio;
+      out.znear = camera.perspective.znear;
+      out.zfar = camera.perspective.zfar;
+    } else {
+      out.xmag = camera.orthographic.xmag;
+      out.ymag = camera.orthographic.ymag;
+      out.znear = camera.orthographic.znear;
+      out.zfar = camera.orthographic.zfar;
+    }
+    summary->cameras.push_back(out);
+  }
+}
+
+// Everything after the bytes are in memory. `file` holds them and is released as soon as tinygltf has
+// copied what it needs, so the file and the output never coexist with tinygltf's copy.
+LoadResult load_bytes(std::vector<std::uint8_t>* file, const std::uint8_t* bytes, std::size_t size,
+                      const std::string& name, const ModelFolder& folder, const LoadOptions& options) {
+  LoadResult result;
+  auto fail = [&](const std::string& message) {
+    result.error = name + ": " + message;
+    result.mesh.reset();
+    return std::move(result);
+  };
+  const std::uint64_t budget = options.max_bytes > size ? options.max_bytes - size : 0;
+  const bool glb = has_glb_magic(bytes, size);
+  GlbChunks chunks;
+  std::string error;
+  std::string_view json;
+  if (glb) {
+    if (!split_glb(bytes, size, &chunks, &error)) return fail(error);
+    json = chunks.json;
+    result.summary.container = "glb";
+  } else {
+    if (size == 0) return fail("the file is empty");
+    json = std::string_view(reinterpret_cast<const char*>(bytes), size);
+    result.summary.container = "gltf";
+  }
+  DocumentFacts facts;
+  if (!precheck_document(json, glb ? &chunks : nullptr, folder, budget, &facts, &result.warnings, &error)) {
+    return fail(error);
+  }
+  result.summary.generator = facts.generator;
+  result.summary.extensions_used = facts.extensions_used;
+  result.summary.extensions_required = facts.extensions_required;
+  if (!glb && facts.has_data_uri_buffers) result.summary.container = "gltf (embedded)";
+  if (cancelled(options)) return fail("loading cancelled");
+
+  tinygltf::Model model;
+  if (!parse_with_tinygltf(bytes, size, glb, folder, budget - facts.buffer_bytes, &model, &error)) {
+    return fail(error);
+  }
+  if (file) std::vector<std::uint8_t>().swap(*file);
+  summarise_document(model, &result.summary);
+  report(options, kParsed);
+  if (cancelled(options)) return fail("loading cancelled");
+
+  ModelPlan plan;
+  if (!validate_model(model, options, &plan, &result.warnings, &error)) return fail(error);
+  result.summary.drawn_scene = plan.scene;
+  report(options, kValidated);
+
+  MeshData mesh;
+  auto progress = [&](float done) { report(options, kValidated + (kExtracted - kValidated) * done); };
+  if (!extract_geometry(model, plan, options, progress, &mesh, &result.summary.drawn_primitive_count, &error)) {
+    return fail(error);
+  }
+  extract_materials(model, options, &mesh, &result.warnings);
+  mesh.bounds = bounds_of_points(mesh.positions);
+  // Finite coordinates near FLT_MAX still overflow the sphere's radius; the camera could not frame it.
+  if (!std::isfinite(mesh.bounds.radius)) return fail("the scene's extent overflows float (coordinates too large)");
+  if (mesh.indices.empty()) result.warnings.push_back("the scene has no triangles to draw");
+  result.summary.vertex_count = mesh.positions.size();
+  result.summary.triangle_count = mesh.triangle_count();
+  result.summary.decoded_texture_count = int(mesh.textures.size());
+  result.mesh = std::move(mesh);
+  report(options, 1.0f);
+  return result;
+}
+
+LoadResult guarded(const std::string& name, const std::function<LoadResult()>& body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    LoadResult result;
+    result.error = name + ": out of memory";
+    return result;
+  } catch (const std::exception& exception) {
+    LoadResult result;
+    result.error = name + ": " + exception.what();
+    return result;
+  }
+}
+
+}  // namespace
+
+LoadResult load_model(const std::string& path, const LoadOptions& options) {
+  return guarded(path, [&] {
+    std::vector<std::uint8_t> file;
+    std::string error;
+    report(options, 0.0f);
+    if (!read_regular_file(path, options.max_bytes, &file, &error)) {
+      LoadResult result;
+      result.error = path + ": " + error;
+      return result;
+    }
+    const ModelFolder folder(folder_of(path));
+    return load_bytes(&file, file.data(), file.size(), path, folder, options);
+  });
+}
+
+LoadResult load_model_from_memory(const std::uint8_t* bytes, std::size_t size, const std::string& name,
+                                  const LoadOptions& options) {
+  return guarded(name, [&] { return load_bytes(nullptr, bytes, size, name, ModelFolder(""), options); });
+}
+
+}  // namespace qv

@@ -1,0 +1,51 @@
+#include "math/axis_angle.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "math/quaternion.h"
+
+namespace qv {
+
+glm::dquat axis_angle_to_quat(const glm::dvec3& axis, double angle_rad) {
+  double length = glm::length(axis);
+  if (!std::isfinite(length) || length == 0.0 || !std::isfinite(angle_rad)) {
+    return glm::dquat(1.0, 0.0, 0.0, 0.0);
+  }
+  return glm::angleAxis(angle_rad, axis / length);
+}
+
+glm::dquat axis_angle_to_quat(const AxisAngle& axis_angle) {
+  return axis_angle_to_quat(axis_angle.axis, axis_angle.angle_rad);
+}
+
+AxisAngle quat_to_axis_angle(const glm::dquat& q) {
+  glm::dquat c = canonical(q);
+  glm::dvec3 xyz(c.x, c.y, c.z);
+  double sin_half = glm::length(xyz);
+  AxisAngle out;
+  if (sin_half == 0.0) return out;  // identity: axis undefined, keep (1, 0, 0)
+  out.axis = xyz / sin_half;
+  out.angle_rad = 2.0 * std::atan2(sin_half, c.w);
+  return out;
+}
+
+glm::dquat rotvec_to_quat(const glm::dvec3& rotvec) {
+  double angle = glm::length(rotvec);
+  double half = 0.5 * angle;
+  // sin(half)/angle; the Taylor series 1/2 - half^2/12 is exact to double precision below 1e-4.
+  double scale = half < 1e-4 ? 0.5 - half * half / 12.0 : std::sin(half) / angle;
+  return glm::dquat(std::cos(half), scale * rotvec.x, scale * rotvec.y, scale * rotvec.z);
+}
+
+glm::dvec3 quat_to_rotvec(const glm::dquat& q) {
+  glm::dquat c = canonical(q);
+  glm::dvec3 xyz(c.x, c.y, c.z);
+  double sin_half = glm::length(xyz);
+  if (sin_half == 0.0) return glm::dvec3(0.0);
+  double angle = 2.0 * std::atan2(sin_half, c.w);
+  return xyz * (angle / sin_half);
+}
+
+}  // namespace qv

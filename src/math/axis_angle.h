@@ -1,0 +1,34 @@
+// axis_angle.h: axis + angle and the rotation vector (Euler vector: direction = axis, length = angle in
+// radians), and their conversions to and from unit quaternions. Right-handed: a positive angle turns
+// counter-clockwise when the axis points at the viewer. Angles in radians.
+#pragma once
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+namespace qv {
+
+struct AxisAngle {
+  glm::dvec3 axis{1.0, 0.0, 0.0};  // unit length
+  double angle_rad = 0.0;          // in [0, pi] when produced by the functions below
+};
+
+// The rotation by angle_rad about axis (any non-zero length; normalised here). A zero or non-finite axis
+// gives the identity: no rotation is better than a NaN.
+glm::dquat axis_angle_to_quat(const glm::dvec3& axis, double angle_rad);
+glm::dquat axis_angle_to_quat(const AxisAngle& axis_angle);
+
+// Unit q -> axis + angle with angle in [0, pi] (q and -q give the same answer). The angle is
+// 2*atan2(|xyz|, |w|), accurate for tiny angles where 2*acos(w) is not. At angle 0 the axis is
+// undefined and (1, 0, 0) is returned (Eigen's AngleAxis does the same); at exactly pi both axis signs
+// are the same rotation and the canonical() quaternion's axis is returned.
+AxisAngle quat_to_axis_angle(const glm::dquat& q);
+
+// Rotation vector v (radians) -> unit quaternion (cos(|v|/2), sin(|v|/2) v/|v|), with the series for
+// sin(x)/x near 0 so that tiny vectors stay accurate. The zero vector is the identity.
+glm::dquat rotvec_to_quat(const glm::dvec3& rotvec);
+
+// Unit q -> rotation vector with length in [0, pi] (the shortest one: the logarithm map, doubled).
+glm::dvec3 quat_to_rotvec(const glm::dquat& q);
+
+}  // namespace qv

@@ -1,0 +1,167 @@
+#include "math/rotation_spec.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include <glm/gtc/constants.hpp>
+
+#include "math/axis_angle.h"
+#include "math/euler.h"
+#include "math/quaternion.h"
+#include "math/rotation_matrix.h"
+
+namespace qv {
+
+std::optional<double> parse_number(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty()) return std::nullopt;
+  double value = 0.0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<std::vector<double>> parse_number_list(std::string_view text, int count, std::string& error) {
+  std::vector<double> values;
+  size_t start = 0;
+  while (true) {
+    size_t comma = text.find(',', start);
+    std::string_view item = text.substr(start, comma == std::string_view::npos ? std::string_view::npos
+                                                                                : comma - start);
+    std::optional<double> value = parse_number(item);
+    if (!value) {
+      error = "\"" + std::string(item) + "\" is not a finite number";
+      return std::nullopt;
+    }
+    values.push_back(*value);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (count >= 0 && static_cast<int>(values.size()) != count) {
+    error = "expected " + std::to_string(count) + " comma-separated numbers, got " +
+            std::to_string(values.size());
+    return std::nullopt;
+  }
+  return values;
+}
+
+namespace {
+
+constexpr double kDegToRad = glm::pi<double>() / 180.0;
+
+RotationSpecResult fail(std::string_view spec, const std::string& why) {
+  RotationSpecResult result;
+  result.error = "bad rotation \"" + std::string(spec) + "\": " + why;
+  return result;
+}
+
+RotationSpecResult ok(const glm::dquat& q) {
+  RotationSpecResult result;
+  if (!is_finite(q)) {
+    result.error = "the rotation is out of range (a value overflowed)";
+    return result;
+  }
+  result.rotation = q;
+  return result;
+}
+
+RotationSpecResult from_matrix(std::string_view spec, const glm::dmat3& m) {
+  RotationCheck check = check_rotation(m);
+  if (!check.ok) return fail(spec, check.error);
+  std::optional<glm::dmat3> clean = nearest_rotation(m);
+  if (!clean) return fail(spec, "the matrix is singular");
+  return ok(matrix_to_quat(*clean));
+}
+
+}  // namespace
+
+RotationSpecResult parse_rotation_spec(std::string_view spec) {
+  size_t colon = spec.find(':');
+  if (colon == std::string_view::npos) {
+    return fail(spec, "expected KIND:VALUES with KIND one of quat, axis, rotvec, euler, matrix, basis");
+  }
+  std::string_view kind = spec.substr(0, colon);
+  std::string_view rest = spec.substr(colon + 1);
+  std::string error;
+
+  if (kind == "quat") {
+    auto v = parse_number_list(rest, 4, error);
+    if (!v) return fail(spec, error);
+    glm::dquat q((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
+    // Keep a quaternion that is already unit to rounding bit for bit, so printed output parses back exactly.
+    double norm_sq = glm::dot(q, q);
+    if (std::abs(norm_sq - 1.0) <= 4.0 * 2.220446049250313e-16) return ok(q);
+    std::optional<glm::dquat> unit = try_normalize(q);
+    if (!unit) return fail(spec, "a zero quaternion is not a rotation");
+    return ok(*unit);
+  }
+  if (kind == "axis") {
+    size_t second = rest.rfind(':');
+    if (second == std::string_view::npos) return fail(spec, "expected axis:x,y,z:DEG");
+    auto axis = parse_number_list(rest.substr(0, second), 3, error);
+    if (!axis) return fail(spec, "axis: " + error);
+    std::optional<double> angle_deg = parse_number(rest.substr(second + 1));
+    if (!angle_deg) return fail(spec, "the angle is not a finite number of degrees");
+    glm::dvec3 a((*axis)[0], (*axis)[1], (*axis)[2]);
+    double length = glm::length(a);
+    if (!(length > 0.0) || !std::isfinite(length)) return fail(spec, "the axis has zero (or overflowing) length");
+    return ok(axis_angle_to_quat(a / length, *angle_deg * kDegToRad));
+  }
+  if (kind == "rotvec") {
+    auto v = parse_number_list(rest, 3, error);
+    if (!v) return fail(spec, error);
+    glm::dvec3 r((*v)[0], (*v)[1], (*v)[2]);
+    if (!std::isfinite(glm::length(r))) return fail(spec, "the rotation vector is too long");
+    return ok(rotvec_to_quat(r));
+  }
+  if (kind == "euler") {
+    size_t second = rest.find(':');
+    if (second == std::string_view::npos) return fail(spec, "expected euler:SEQ:a,b,c");
+    std::string_view sequence = rest.substr(0, second);
+    std::optional<EulerConvention> convention = parse_euler_convention(sequence);
+    if (!convention) {
+      return fail(spec, "unknown Euler sequence \"" + std::string(sequence) +
+                            "\" (three of X, Y, Z, neighbours different; uppercase intrinsic, lowercase extrinsic)");
+    }
+    auto v = parse_number_list(rest.substr(second + 1), 3, error);
+    if (!v) return fail(spec, "angles: " + error);
+    return ok(euler_to_quat(glm::dvec3((*v)[0], (*v)[1], (*v)[2]) * kDegToRad, *convention));
+  }
+  if (kind == "matrix") {
+    auto v = parse_number_list(rest, 9, error);
+    if (!v) return fail(spec, error);
+    glm::dmat3 m;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[c][r] = (*v)[3 * r + c];  // row-major text, column-major GLM
+    }
+    return from_matrix(spec, m);
+  }
+  if (kind == "basis") {
+    glm::dvec3 columns[3];
+    size_t start = 0;
+    for (int i = 0; i < 3; ++i) {
+      size_t semicolon = rest.find(';', start);
+      if ((i < 2) != (semicolon != std::string_view::npos)) {
+        return fail(spec, "expected three vectors u;v;w separated by ';'");
+      }
+      auto v = parse_number_list(rest.substr(start, i < 2 ? semicolon - start : std::string_view::npos), 3,
+                                 error);
+      if (!v) return fail(spec, std::string(1, "uvw"[i]) + ": " + error);
+      columns[i] = glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
+      start = semicolon + 1;
+    }
+    return from_matrix(spec, matrix_from_basis(columns[0], columns[1], columns[2]));
+  }
+  return fail(spec, "unknown kind \"" + std::string(kind) + "\" (quat, axis, rotvec, euler, matrix, basis)");
+}
+
+std::string format_quat_spec(const glm::dquat& q) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "quat:%.17g,%.17g,%.17g,%.17g", q.w, q.x, q.y, q.z);
+  return buf;
+}
+
+}  // namespace qv

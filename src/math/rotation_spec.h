@@ -1,0 +1,39 @@
+// rotation_spec.h: the text forms of a rotation used on the command line, parsed to a unit quaternion.
+//   quat:w,x,y,z            scalar first; normalised (a zero quaternion is an error)
+//   axis:x,y,z:DEG          axis (any non-zero length) and angle in degrees, right-handed
+//   rotvec:x,y,z            rotation vector: direction = axis, length = angle in radians
+//   euler:SEQ:a,b,c         degrees; SEQ as in euler.h (uppercase intrinsic, lowercase extrinsic)
+//   matrix:r00,r01,...,r22  row-major, acting on column vectors
+//   basis:u1,u2,u3;v1,v2,v3;w1,w2,w3   the images of x, y, z (the matrix's columns)
+// Matrices must pass check_rotation (kRotationTolerance) and are then projected onto the nearest rotation.
+// Numbers are C-locale decimals (std::from_chars); NaN, infinities and out-of-range values are errors.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+namespace qv {
+
+struct RotationSpecResult {
+  std::optional<glm::dquat> rotation;  // unit
+  std::string error;                   // when rotation is empty: one sentence naming what is wrong
+};
+
+RotationSpecResult parse_rotation_spec(std::string_view spec);
+
+// "quat:w,x,y,z" with %.17g: parse_rotation_spec gives back exactly q (a quaternion already unit to
+// rounding is kept as it is, not renormalised).
+std::string format_quat_spec(const glm::dquat& q);
+
+// Comma-separated finite numbers, exactly `count` of them (count < 0: any number, at least one). On
+// failure returns nothing and sets `error` to a phrase such as "expected 3 numbers, got 2".
+std::optional<std::vector<double>> parse_number_list(std::string_view text, int count, std::string& error);
+
+// One finite number (surrounding spaces allowed, a leading '+' allowed).
+std::optional<double> parse_number(std::string_view text);
+
+}  // namespace qv

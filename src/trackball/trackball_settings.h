@@ -1,0 +1,64 @@
+// trackball_settings.h: every option of the virtual trackball, with defaults that mean something, and the
+// names the event script, STATE.json and the UI use for the choices. Angles at this edge are in degrees
+// and times in seconds (names say so); the Trackball converts to radians inside.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "trackball/drag_rotation.h"
+#include "trackball/projection_surface.h"
+
+namespace qv {
+
+// absolute: rotation(p_press -> p_now) * q_press, path independent.
+// incremental: rotation(p_prev -> p_now) accumulated event by event, path dependent.
+enum class DragMode { absolute, incremental };
+
+// circle: one radius, a fraction of the shorter window side, so equal drags give equal angles in every
+// direction. ellipse: x and y normalised by the width and height separately (the seed's figure).
+enum class BallShape { circle, ellipse };
+
+// Where the camera-space drag axis is applied, and whose coordinate axes snapping uses.
+// world: the drag rotation is applied last, q = R * q (axes fixed to the scene).
+// object: it is applied first, q = q * R' with the axis mapped into the model's own frame.
+// The two give the same orientation unless an axis is snapped or constrained.
+enum class RotationFrame { world, object };
+
+struct TrackballSettings {
+  DragMode mode = DragMode::absolute;
+  ArcAngle angle = ArcAngle::single;
+  ProjectionSurface surface = ProjectionSurface::bell;
+  BallShape ball = BallShape::circle;
+  float radius_fraction = 0.8f;   // ball radius / half the shorter window side (ellipse: each half side)
+  float gain = 1.0f;              // multiplies the drag angle
+  bool spin = true;               // keep turning after a flick
+  float spin_half_life_s = 0.5f;  // the spin's speed halves every this many seconds; 0 = constant spin
+  float max_spin_deg_s = 720.0f;  // spin speed clamp
+  float snap_deg = 0.0f;          // lock the drag axis to a coordinate axis within this angle; 0 = off
+  RotationFrame frame = RotationFrame::world;
+  float snap_duration_s = 0.25f;  // the slerp to the nearest canonical orientation; 0 = instant
+};
+
+// Empty when every field is usable, otherwise one sentence naming the first bad field and its range.
+std::string validate(const TrackballSettings& settings);
+
+// Names as written in event scripts and STATE.json.
+const char* name_of(DragMode mode);           // "absolute", "incremental"
+const char* name_of(ArcAngle angle);          // "single", "doubled"
+const char* name_of(ProjectionSurface surface);  // "sphere", "bell", "arcball"
+const char* name_of(BallShape ball);          // "circle", "ellipse"
+const char* name_of(RotationFrame frame);     // "world", "object"
+std::optional<DragMode> parse_drag_mode(std::string_view name);
+std::optional<ArcAngle> parse_arc_angle(std::string_view name);
+std::optional<ProjectionSurface> parse_projection_surface(std::string_view name);
+std::optional<BallShape> parse_ball_shape(std::string_view name);
+std::optional<RotationFrame> parse_rotation_frame(std::string_view name);
+
+// The angle rule actually used: the arcball surface always uses Shoemake's doubled angle.
+inline ArcAngle effective_arc_angle(const TrackballSettings& s) {
+  return s.surface == ProjectionSurface::arcball ? ArcAngle::doubled : s.angle;
+}
+
+}  // namespace qv

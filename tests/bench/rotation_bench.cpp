@@ -1,0 +1,194 @@
+// rotation_bench: the cost of rotating a vector and of concatenating two rotations, as a 3x3 matrix, a unit
+// quaternion and axis + angle (float, as the viewer uses them), printed beside the seed's FLOP counts:
+//   rotate a vector:  matrix 15 (9 mul + 6 add), quaternion 30, axis + angle 40 (Rodrigues, sin/cos known)
+//   concatenate:      matrix 45 (27 mul + 18 add), quaternion 28 (16 mul + 12 add), axis + angle: no
+//                     closed form; here through quaternions (convert, multiply, convert back)
+// Each iteration walks a ring of 1024 random inputs so the compiler cannot fold the work away.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <glm/gtc/quaternion.hpp>
+
+namespace {
+
+constexpr int kRing = 1024;
+
+struct AxisAngleF {
+  glm::vec3 axis;  // unit
+  float angle_rad;
+  float cos_angle, sin_angle;  // precomputed, as the seed's 40-FLOP count assumes
+};
+
+struct Inputs {
+  std::vector<glm::quat> quats;
+  std::vector<glm::mat3> matrices;
+  std::vector<AxisAngleF> axis_angles;
+  std::vector<glm::vec3> vectors;
+};
+
+const Inputs& inputs() {
+  static const Inputs in = [] {
+    Inputs out;
+    std::mt19937 rng(42);
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    for (int i = 0; i < kRing; ++i) {
+      glm::quat q = glm::normalize(glm::quat(normal(rng), normal(rng), normal(rng), normal(rng)));
+      out.quats.push_back(q);
+      out.matrices.push_back(glm::mat3_cast(q));
+      float angle = glm::angle(q);
+      out.axis_angles.push_back({glm::axis(q), angle, std::cos(angle), std::sin(angle)});
+      out.vectors.emplace_back(normal(rng), normal(rng), normal(rng));
+    }
+    return out;
+  }();
+  return in;
+}
+
+void set_counters(benchmark::State& state, double seed_flops) {
+  state.SetItemsProcessed(state.iterations());
+  if (seed_flops > 0) state.counters["seed_flops"] = seed_flops;
+}
+
+// --- Rotate a vector ---
+
+void BM_rotate_matrix(benchmark::State& state) {
+  const Inputs& in = inputs();
+  int i = 0;
+  for (auto _ : state) {
+    glm::vec3 r = in.matrices[i] * in.vectors[i];
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (kRing - 1);
+  }
+  set_counters(state, 15);
+}
+
+void BM_rotate_quaternion(benchmark::State& state) {
+  // glm::quat * vec3: v + 2 w (u x v) + 2 u x (u x v), the usual optimised sandwich.
+  const Inputs& in = inputs();
+  int i = 0;
+  for (auto _ : state) {
+    glm::vec3 r = in.quats[i] * in.vectors[i];
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (kRing - 1);
+  }
+  set_counters(state, 30);
+}
+
+void BM_rotate_quaternion_sandwich(benchmark::State& state) {
+  // The literal q (0, v) q*: two Hamilton products.
+  const Inputs& in = inputs();
+  int i = 0;
+  for (auto _ : state) {
+    const glm::quat& q = in.quats[i];
+    glm::quat p = q * glm::quat(0.0f, in.vectors[i]) * glm::conjugate(q);
+    glm::vec3 r(p.x, p.y, p.z);
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (kRing - 1);
+  }
+  set_counters(state, 0);
+}
+
+void BM_rotate_axis_angle(benchmark::State& state) {
+  // Rodrigues: v cos + (k x v) sin + k (k . v)(1 - cos).
+  const Inputs& in = inputs();
+  int i = 0;
+  for (auto _ : state) {
+    const AxisAngleF& a = in.axis_angles[i];
+    const glm::vec3& v = in.vectors[i];
+    glm::vec3 r = v * a.cos_angle + glm::cross(a.axis, v) * a.sin_angle +
+                  a.axis * (glm::dot(a.axis, v) * (1.0f - a.cos_angle));
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (kRing - 1);
+  }
+  set_counters(state, 40);
+}
+
+// --- Concatenate two rotations ---
+
+void BM_concatenate_matrix(benchmark::State& state) {
+  const Inputs& in = inputs();
+  int i = 0;
+  for (auto _ : state) {
+    glm::mat3 r = in.matrices[i] * in.matrices[(i + 1) & (kRing - 1)];
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (kRing - 1);
+  }
+  set_counters(state, 45);
+}
+
+void BM_concatenate_quaternion(benchmark::State& state) {
+  const Inputs& in = inputs();
+  int i = 0;
+  for (auto _ : state) {
+    glm::quat r = in.quats[i] * in.quats[(i + 1) & (kRing - 1)];
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (kRing - 1);
+  }
+  set_counters(state, 28);
+}
+
+void BM_concatenate_axis_angle_via_quaternion(benchmark::State& state) {
+  const Inputs& in = inputs();
+  int i = 0;
+  for (auto _ : state) {
+    const AxisAngleF& a = in.axis_angles[i];
+    const AxisAngleF& b = in.axis_angles[(i + 1) & (kRing - 1)];
+    glm::quat q = glm::angleAxis(a.angle_rad, a.axis) * glm::angleAxis(b.angle_rad, b.axis);
+    AxisAngleF r{glm::axis(q), glm::angle(q), 0.0f, 0.0f};
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & (kRing - 1);
+  }
+  set_counters(state, 0);
+}
+
+BENCHMARK(BM_rotate_matrix);
+BENCHMARK(BM_rotate_quaternion);
+BENCHMARK(BM_rotate_quaternion_sandwich);
+BENCHMARK(BM_rotate_axis_angle);
+BENCHMARK(BM_concatenate_matrix);
+BENCHMARK(BM_concatenate_quaternion);
+BENCHMARK(BM_concatenate_axis_angle_via_quaternion);
+
+}  // namespace
+
+// Keeps each run's CPU time so main can print it beside the seed's FLOP counts.
+class TableReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) cpu_ns[run.benchmark_name()] = run.GetAdjustedCPUTime();
+  }
+  std::map<std::string, double> cpu_ns;
+};
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  TableReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  auto ns = [&](const char* name) {
+    auto it = reporter.cpu_ns.find(name);
+    char buf[32];
+    if (it == reporter.cpu_ns.end()) return std::string("    -");
+    std::snprintf(buf, sizeof buf, "%5.2f", it->second);
+    return std::string(buf);
+  };
+  std::printf("\nSeed FLOPs beside measured CPU ns per operation (float):\n");
+  std::printf("                  rotate a vector       concatenate two\n");
+  std::printf("                  FLOPs   ns            FLOPs   ns\n");
+  std::printf("  3x3 matrix        15  %s              45  %s\n", ns("BM_rotate_matrix").c_str(),
+              ns("BM_concatenate_matrix").c_str());
+  std::printf("  quaternion        30  %s              28  %s\n", ns("BM_rotate_quaternion").c_str(),
+              ns("BM_concatenate_quaternion").c_str());
+  std::printf("  axis + angle      40  %s               -  %s  (no closed form: via quaternions)\n",
+              ns("BM_rotate_axis_angle").c_str(), ns("BM_concatenate_axis_angle_via_quaternion").c_str());
+  std::printf("  q v q* literal     -  %s\n", ns("BM_rotate_quaternion_sandwich").c_str());
+  std::printf("Timings on a shared machine vary by up to 2x between runs; compare ratios, not absolutes.\n");
+  return 0;
+}

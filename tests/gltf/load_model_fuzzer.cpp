@@ -1,0 +1,38 @@
+// libFuzzer target over load -> validate -> extract (load_model_from_memory), built and run by
+// scripts/fuzz-gltf under ASan + UBSan. Beyond "no crash", a model that loads must be well formed:
+// every index addresses a vertex, every normal is finite and unit, the bounds are finite, and an error
+// is one line that names the input.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+
+#include "gltf/load_model.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  qv::LoadOptions options;
+  // Small caps keep each run fast and inside libFuzzer's memory limit; the checks are the same.
+  options.max_bytes = 64ull << 20;
+  options.max_vertices = 1u << 20;
+  options.max_indices = 3u << 20;
+  options.max_texture_pixels = 1u << 20;
+  const qv::LoadResult result = qv::load_model_from_memory(data, size, "fuzz", options);
+  if (!result.mesh) {
+    if (result.error.rfind("fuzz: ", 0) != 0 || result.error.find('\n') != std::string::npos) {
+      std::fprintf(stderr, "malformed error: %s\n", result.error.c_str());
+      std::abort();
+    }
+    return 0;
+  }
+  const qv::MeshData& mesh = *result.mesh;
+  if (mesh.normals.size() != mesh.positions.size() || mesh.indices.size() % 3 != 0) std::abort();
+  for (std::uint32_t index : mesh.indices) {
+    if (index >= mesh.positions.size()) std::abort();
+  }
+  for (const glm::vec3& n : mesh.normals) {
+    const float length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+    if (!(std::fabs(length - 1.0f) < 1e-3f)) std::abort();
+  }
+  if (!std::isfinite(mesh.bounds.radius)) std::abort();
+  return 0;
+}

@@ -1,0 +1,5 @@
+file(GLOB MATH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(math_tests ${MATH_TEST_SOURCES})
+target_link_libraries(math_tests PRIVATE math GTest::gtest_main)
+target_include_directories(math_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(math_tests PROPERTIES LABELS math)
