@@ -1,5 +1,6 @@
 // quatview: an OpenGL virtual-trackball viewer for glTF models, and its headless commands.
 // The window's recipe; everything it calls is reachable from tests (Viewer, run_window_frame).
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@ int main(int argc, char** argv) {
   if (early_exit >= 0) return early_exit;
   std::string model = options.model.empty() ? qv::bundled_model_path() : options.model;
   std::string error;
+  if (!std::filesystem::is_regular_file(model)) {
+    std::cerr << "quatview: '" << model << "' is neither a command nor a model file (see quatview --help)\n";
+    return 2;
+  }
 
   // 1. Window and GL context
   auto window = qv::GlfwWindow::create(options.size.x, options.size.y, "quatview", &error);
@@ -39,7 +44,7 @@ int main(int argc, char** argv) {
     std::cerr << "quatview: " << error << "\n";
     return 1;
   }
-  if (!viewer.open_model_now(model, &error)) std::cerr << "quatview: " << error << "\n";
+  viewer.open_model(model);  // on a worker thread: the window stays responsive while a big file loads
   window->set_title("quatview - " + model);
 
   // Main loop

@@ -13,6 +13,13 @@ quatview=$1 model=$2 out=$3 dx=$4 dy=$5
 pid=$!
 wid=$(timeout 30 xdotool search --sync --onlyvisible --name '^quatview' | head -n 1)
 sleep 1.5
+# One binary serves both hosts, but the windowed process must not load OSMesa (it is dlopen'ed only by the
+# headless commands): two GL libraries in one process is how pictures go silently black.
+if grep -q libOSMesa "/proc/$pid/maps"; then
+  echo "drive_window.sh: the windowed process has libOSMesa mapped" >&2
+  kill "$pid"
+  exit 3
+fi
 if [ "$dx" != 0 ] || [ "$dy" != 0 ]; then
   xdotool mousemove --window "$wid" 640 400 mousedown 1
   for i in 1 2 3 4 5 6 7 8 9 10; do

@@ -1,0 +1,11 @@
+# The quatview binary as a user runs it: exit codes, one-line errors, output files. The same executable
+# serves the window (tests/window) and the headless commands tested here.
+add_executable(cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE image json GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE
+  QUATVIEW_BINARY="$<TARGET_FILE:quatview>"
+  QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb"
+  QUATVIEW_SAMPLES_DIR="${QUATVIEW_SAMPLES_DIR}"
+  QUATVIEW_HOSTILE_DIR="${CMAKE_BINARY_DIR}/tests/gltf/hostile_corpus/models")
+add_dependencies(cli_tests quatview gltf_hostile_corpus)
+gtest_discover_tests(cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

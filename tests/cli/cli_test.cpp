@@ -1,0 +1,157 @@
+// quatview's command line, run as a separate process: what a user or a script sees.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "image/png_io.h"
+#include "json/json_parse.h"
+
+namespace qv {
+namespace {
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CommandRun run(const std::string& arguments) {
+  std::string command = std::string(QUATVIEW_BINARY) + " " + arguments + " 2>&1";
+  CommandRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string temp_path(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / "quatview_cli_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+int lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, RenderWritesThePngItNames) {
+  std::string out = temp_path("render.png");
+  std::filesystem::remove(out);
+  CommandRun r = run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " -o " + out + " --size 123x45");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out, out + "\n");
+  std::string error;
+  auto image = read_png(out, &error);
+  ASSERT_TRUE(image) << error;
+  EXPECT_EQ(image->width, 123);
+  EXPECT_EQ(image->height, 45);
+}
+
+TEST(Cli, RenderIsDeterministic) {
+  std::string a = temp_path("a.png"), b = temp_path("b.png");
+  ASSERT_EQ(run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " -o " + a + " --orientation axis:1,2,3:40").exit_code, 0);
+  ASSERT_EQ(run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " -o " + b + " --orientation axis:1,2,3:40").exit_code, 0);
+  std::string error;
+  auto ia = read_png(a, &error), ib = read_png(b, &error);
+  ASSERT_TRUE(ia && ib);
+  EXPECT_EQ(ia->rgba, ib->rgba);
+}
+
+TEST(Cli, HelpDocumentsEveryCommandAndExitsZero) {
+  CommandRun r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* command : {"render", "rotation", "info", "generate"})
+    EXPECT_NE(r.out.find(command), std::string::npos) << command;
+  CommandRun render_help = run("render --help");
+  EXPECT_EQ(render_help.exit_code, 0);
+  for (const char* option : {"--size", "--orientation", "--script", "--state-out", "--ui"})
+    EXPECT_NE(render_help.out.find(option), std::string::npos) << option;
+}
+
+TEST(Cli, BadArgumentsGiveOneLineOfUsageAndExitTwo) {
+  for (const char* args : {"render", "render model.glb", "render a.glb -o x.png --size 0x0",
+                           "render a.glb -o x.png --size 12", "render a.glb -o x.png --orientation quat:0,0,0,0",
+                           "render a.glb -o x.png --orientation axis:0,0,0:90", "render a.glb -o x.png --bogus",
+                           "render a.glb -o x.png --zoom nan", "frobnicate"}) {
+    CommandRun r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
+    EXPECT_LE(lines(r.out), 2) << args << "\n" << r.out;
+  }
+}
+
+TEST(Cli, AModelThatDoesNotLoadIsOneLineAndExitTwo) {
+  CommandRun missing = run("render /nonexistent/model.glb -o " + temp_path("x.png"));
+  EXPECT_EQ(missing.exit_code, 2) << missing.out;
+  EXPECT_EQ(lines(missing.out), 1) << missing.out;
+  int hostile = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(QUATVIEW_HOSTILE_DIR)) {
+    if (++hostile > 12) break;  // the loader tests cover all of them; here, the process exits cleanly
+    CommandRun r = run("render '" + entry.path().string() + "' -o " + temp_path("hostile.png") + " --size 32x32");
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << entry.path() << "\n" << r.out;
+  }
+  EXPECT_GT(hostile, 0);
+}
+
+TEST(Cli, RotationConvertJsonIsValidAndComplete) {
+  CommandRun r = run("rotation convert 'euler:ZXY:30,20,10' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  JsonParseResult json = parse_json(r.out);
+  ASSERT_TRUE(json.value) << json.error << "\n" << r.out;
+  for (const char* key : {"quat_wxyz", "axis", "angle_deg", "rotvec", "matrix", "euler", "gimbal_lock", "checks"})
+    EXPECT_TRUE(json.value->find(key)) << key;
+  EXPECT_EQ(json.value->find("euler")->object.size(), 24u);
+}
+
+TEST(Cli, InfoOnARealModelAndOnABrokenOne) {
+  CommandRun ok = run("info " + std::string(QUATVIEW_SAMPLES_DIR) + "/Duck/glTF-Binary/Duck.glb --json");
+  ASSERT_EQ(ok.exit_code, 0) << ok.out;
+  JsonParseResult json = parse_json(ok.out);
+  ASSERT_TRUE(json.value) << json.error;
+  CommandRun broken = run("info /nonexistent.gltf");
+  EXPECT_EQ(broken.exit_code, 2);
+}
+
+TEST(Cli, ReplayWritesStateJson) {
+  std::string script = temp_path("drag.jsonl"), state = temp_path("state.json"), png = temp_path("replay.png");
+  FILE* f = std::fopen(script.c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs("{\"t\":0,\"event\":\"size\",\"width\":200,\"height\":100}\n"
+             "{\"t\":0,\"event\":\"press\",\"x\":100,\"y\":50}\n"
+             "{\"t\":0.1,\"event\":\"move\",\"x\":130,\"y\":50}\n"
+             "{\"t\":0.2,\"event\":\"release\",\"x\":130,\"y\":50}\n",
+             f);
+  std::fclose(f);
+  CommandRun r = run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " --script " + script + " --state-out " + state +
+              " -o " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  FILE* s = std::fopen(state.c_str(), "r");
+  ASSERT_TRUE(s);
+  std::string text;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, s)) > 0) text.append(buf, n);
+  std::fclose(s);
+  JsonParseResult json = parse_json(text);
+  ASSERT_TRUE(json.value) << json.error;
+  // A drag to the right turns the model about +y: the quaternion's y component is the large one.
+  const JsonValue* q = json.value->find("orientation")->find("quat_wxyz");
+  ASSERT_TRUE(q && q->array.size() == 4);
+  EXPECT_GT(q->array[2].number, 0.05);
+  EXPECT_NEAR(q->array[1].number, 0.0, 1e-9);
+
+  CommandRun bad = run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " --script /nonexistent.jsonl -o " + png);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(lines(bad.out), 1) << bad.out;
+}
+
+}  // namespace
+}  // namespace qv
