@@ -9,6 +9,7 @@
 #include "app/imgui_layer.h"
 #include "app/viewer.h"
 #include "app/window_app.h"
+#include "ui/panel_settings_ini.h"
 #include "platform/glfw_window.h"
 
 int main(int argc, char** argv) {
@@ -44,11 +45,14 @@ int main(int argc, char** argv) {
     std::cerr << "quatview: " << error << "\n";
     return 1;
   }
+  // The panels' choices are read from imgui.ini by the first NewFrame: register the handler before it.
+  qv::register_panel_settings_handler(&viewer.panel_state());
   viewer.open_model(model);  // on a worker thread: the window stays responsive while a big file loads
   window->set_title("quatview - " + model);
 
   // Main loop
-  while (qv::run_window_frame(*window, ui, viewer, options)) {
+  qv::WindowSession session;
+  while (qv::run_window_frame(*window, ui, viewer, session, options)) {
   }
 
   // Cleanup (reverse order)

@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "render/read_depth.h"
 
 namespace qv {
 namespace {
 
 constexpr double kDoubleClickS = 0.3;
+constexpr float kDoubleClickPx = 4.0f;  // the second press must land this close to the first
 // Towards the light, in camera space: upper left, in front.
 const glm::vec3 kLightFromCamera = glm::normalize(glm::vec3(-0.45f, 0.65f, 0.6f));
 
@@ -88,6 +92,18 @@ void Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
     case InputEvent::Type::press:
       if (ui_captured_mouse) return;
       if (e.button == MouseButton::left) {
+        if (settings_.axis_demo.pick_point) {
+          pick_at(px, true);
+          return;
+        }
+        bool double_click = last_press_s_ >= 0.0 && e.time_s - last_press_s_ < kDoubleClickS &&
+                            glm::length(px - last_press_px_) < kDoubleClickPx;
+        last_press_s_ = double_click ? -1.0 : e.time_s;  // a third click starts a new pair
+        last_press_px_ = px;
+        if (double_click) {
+          pick_at(px, false);
+          return;
+        }
         if (trackball_.press(px, e.mods, e.time_s)) dirty_ = true;
       } else {
         begin_pan(px);
@@ -135,6 +151,53 @@ void Viewer::begin_pan(glm::vec2 px) {
   panning_ = true;
   pan_start_px_ = px;
   pan_start_ = camera_state_.pan;
+}
+
+void Viewer::pick_at(glm::vec2 window_px, bool for_axis_demo) {
+  pick_pending_ = true;
+  pick_for_axis_ = for_axis_demo;
+  pick_px_ = window_px;
+  dirty_ = true;
+}
+
+void Viewer::resolve_pick(glm::ivec2 window_size, glm::ivec2 framebuffer_size, const glm::mat4& view_projection) {
+  pick_pending_ = false;
+  if (pick_for_axis_) settings_.axis_demo.pick_point = false;
+  // Window units to framebuffer pixels (HiDPI: the framebuffer may have more pixels than the window).
+  glm::vec2 scale = glm::vec2(framebuffer_size) / glm::max(glm::vec2(window_size), glm::vec2(1.0f));
+  int x = static_cast<int>(std::floor(pick_px_.x * scale.x)), y = static_cast<int>(std::floor(pick_px_.y * scale.y));
+  std::optional<float> depth = read_depth_at(x, y, framebuffer_size.x, framebuffer_size.y);
+  if (!depth || hide_model_) {
+    status_ = "nothing picked: no model surface under the cursor";
+    return;
+  }
+  glm::vec3 window_point(x + 0.5f, static_cast<float>(framebuffer_size.y - 1 - y) + 0.5f, *depth);
+  glm::vec3 drawn = glm::unProject(window_point, glm::mat4(1.0f), view_projection,
+                                   glm::vec4(0.0f, 0.0f, framebuffer_size.x, framebuffer_size.y));
+  if (!std::isfinite(drawn.x) || !std::isfinite(drawn.y) || !std::isfinite(drawn.z)) {
+    status_ = "nothing picked: the depth did not give a point";
+    return;
+  }
+  // Undo the shader's second stage (the axis demo), then, for the rotation centre, the trackball's turn.
+  const AxisDemoSettings& demo = settings_.axis_demo;
+  glm::vec3 before_axis = demo.point + glm::conjugate(axis_demo_rotation()) * (drawn - demo.point);
+  char buf[96];
+  if (pick_for_axis_) {
+    settings_.axis_demo.point = before_axis;
+    std::snprintf(buf, sizeof buf, "axis pivot at (%.3g, %.3g, %.3g)", before_axis.x, before_axis.y, before_axis.z);
+  } else {
+    glm::vec3 object = settings_.orbit_camera
+                           ? before_axis  // the view carries the turn: drawn coordinates are the object's
+                           : pivot_ + glm::conjugate(trackball_.orientation()) * (before_axis - pivot_);
+    // The new centre is a fixed point of the turn, so it is drawn at its object position; centring the
+    // camera on it keeps the picked point under the view axis (the model slides, as in MeshLab).
+    pivot_ = object;
+    float radius = bounds_.radius > 0.0f ? bounds_.radius : 1.0f;
+    camera_state_.pan = glm::vec2(object - bounds_.center) / radius;
+    std::snprintf(buf, sizeof buf, "rotation centre at (%.3g, %.3g, %.3g)", object.x, object.y, object.z);
+  }
+  status_ = buf;
+  dirty_ = true;
 }
 
 void Viewer::set_view(const glm::quat& orientation) {
@@ -224,7 +287,7 @@ HostRequests Viewer::take_requests() {
 
 bool Viewer::animating() const {
   return trackball_.dragging() || trackball_.spinning() || trackball_.snapping() || loader_.busy() ||
-         (settings_.axis_demo.enabled && settings_.axis_demo.animate);
+         (settings_.axis_demo.enabled && settings_.axis_demo.animate) || animation_requested_ || pick_pending_;
 }
 
 glm::quat Viewer::axis_demo_rotation() const {
@@ -239,7 +302,11 @@ glm::quat Viewer::axis_demo_rotation() const {
 void Viewer::update_trackball_geometry(glm::ivec2 window_size) {
   trackball_.set_viewport(glm::vec2(window_size));
   if (settings_.ball_follows_model && has_model()) {
-    trackball_.set_ball_center(camera_view_.ball_center_px);
+    // The ball sits on the rotation centre's projection (the model centre until a double-click moves it).
+    glm::vec4 clip = camera_view_.projection * camera_view_.view * glm::vec4(pivot_, 1.0f);
+    glm::vec2 ndc = clip.w > 0.0f ? glm::vec2(clip) / clip.w : glm::vec2(0.0f);
+    glm::vec2 size(std::max(window_size.x, 1), std::max(window_size.y, 1));
+    trackball_.set_ball_center({(ndc.x * 0.5f + 0.5f) * size.x, (0.5f - ndc.y * 0.5f) * size.y});
     TrackballSettings s = trackball_.settings();
     float half_short = 0.5f * static_cast<float>(std::max(1, std::min(window_size.x, window_size.y)));
     float fraction = std::clamp(camera_view_.ball_radius_px / half_short, 0.05f, 4.0f);
@@ -276,6 +343,7 @@ void Viewer::frame(double t_s, glm::ivec2 window_size, glm::ivec2 framebuffer_si
   }
   last_time_s_ = t_s;
   dirty_ = false;
+  animation_requested_ = false;  // the panels ask again after this frame if they still animate
 
   if (!gl_ready_ || framebuffer_size.x <= 0 || framebuffer_size.y <= 0) return;  // minimised: nothing to draw
 
@@ -306,19 +374,31 @@ void Viewer::frame(double t_s, glm::ivec2 window_size, glm::ivec2 framebuffer_si
     params.eye_world = camera_view_.eye;
     params.light_dir_world = kLightFromCamera;
   }
-  mesh_renderer_.draw(gpu_mesh_, params);
-  for (const glm::quat& ghost : ghosts_) {
+  glm::mat4 view_projection = params.projection * params.view;
+  if (!hide_model_) mesh_renderer_.draw(gpu_mesh_, params);
+  if (pick_pending_) resolve_pick(window_size, framebuffer_size, view_projection);
+  for (const GhostCopy& ghost : ghosts_) {
+    // Ghosts show absolute orientations, so they are drawn as in rotate-object mode whatever the camera
+    // does: turned about the pivot, shrunk about it, then moved by the offset.
     MeshDrawParams g = params;
-    g.orientation = ghost;
+    g.orientation = ghost.orientation;
+    g.axis_rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+    g.view = camera_view_.view * glm::translate(glm::mat4(1.0f), pivot_ + ghost.offset) *
+             glm::scale(glm::mat4(1.0f), glm::vec3(ghost.scale)) * glm::translate(glm::mat4(1.0f), -pivot_);
+    g.eye_world = camera_view_.eye;
+    g.light_dir_world = kLightFromCamera;
     mesh_renderer_.draw(gpu_mesh_, g);
   }
 
-  glm::mat4 view_projection = params.projection * params.view;
+  // The axis lives in the frame the model is drawn in (the orbit included); the panels' lines are in the
+  // scene as seen with the object turned (gimbal rings follow the orientation, not the camera).
+  axis_lines_.clear();
   if (demo.enabled && demo.draw_axis && glm::length(demo.direction) > 1e-6f) {
     glm::vec3 d = glm::normalize(demo.direction) * std::max(bounds_.radius, 1e-3f) * 1.6f;
-    world_lines_.segment(demo.point - d, demo.point + d, {1.0f, 0.85f, 0.2f, 1.0f});
+    axis_lines_.segment(demo.point - d, demo.point + d, {1.0f, 0.85f, 0.2f, 1.0f});
   }
-  line_renderer_.draw(world_lines_, view_projection, false, 2.0f);
+  line_renderer_.draw(axis_lines_, view_projection, false, 2.0f);
+  line_renderer_.draw(world_lines_, camera_view_.projection * camera_view_.view, false, 2.0f);
   world_lines_.clear();
   if (settings_.show_overlay) draw_overlay(window_size);
 }

@@ -22,29 +22,11 @@
 #include "render/line_renderer.h"
 #include "render/mesh_renderer.h"
 #include "trackball/trackball.h"
+#include "ui/panel_state.h"
+#include "ui/viewer_settings.h"
+#include "ui/world_segment.h"
 
 namespace qv {
-
-// The rotation about an arbitrary axis through a point, done by the vertex shader's second stage.
-struct AxisDemoSettings {
-  bool enabled = false;
-  glm::vec3 point{0.0f};              // world units; set to the model centre when a model opens
-  glm::vec3 direction{0.0f, 1.0f, 0.0f};
-  float angle_deg = 0.0f;
-  bool animate = false;
-  float speed_deg_s = 45.0f;
-  bool draw_axis = true;
-};
-
-struct ViewerSettings {
-  bool show_overlay = true;       // ball silhouette, Bell's seam, drag arc, constraint axis
-  bool show_panels = true;
-  bool show_help = false;
-  bool orbit_camera = false;      // false: the trackball rotates the object; true: the camera orbits it
-  bool ball_follows_model = true; // the ball is the model's projected bounding sphere
-  glm::vec3 background{0.13f, 0.14f, 0.16f};
-  AxisDemoSettings axis_demo;
-};
 
 // Requests the host carries out after a frame (files, window state).
 struct HostRequests {
@@ -93,6 +75,10 @@ class Viewer {
   bool needs_redraw() const { return dirty_ || animating(); }
   void mark_dirty() { dirty_ = true; }
   HostRequests take_requests();
+  double time_s() const { return last_time_s_; }  // of the last frame()
+  // The frame-time readout the status line shows (the host measures it; 0 headless).
+  void set_frame_ms(float ms) { frame_ms_ = ms; }
+  float frame_ms() const { return frame_ms_; }
 
   // --- State the panels read and edit ---
   Trackball& trackball() { return trackball_; }
@@ -101,11 +87,23 @@ class Viewer {
   CameraState& camera_state() { return camera_state_; }
   const CameraView& camera_view() const { return camera_view_; }
   glm::vec3 pivot() const { return pivot_; }
-  // Line segments the panels add in world space for this frame (gimbal rings, ghost axes); cleared each frame.
+  // Line segments the panels add in world space for the next frame (gimbal rings); cleared once drawn.
   LineBatch& world_lines() { return world_lines_; }
-  // The model drawn again with these orientations (ghost copies: the interpolation comparison).
-  std::vector<glm::quat>& ghost_orientations() { return ghosts_; }
+  // The model drawn again (ghost copies: the interpolation comparison); kept until replaced.
+  std::vector<GhostCopy>& ghosts() { return ghosts_; }
+  // Draw only the ghosts, not the model itself (the comparison strips replace it).
+  void set_hide_model(bool hide) { hide_model_ = hide; }
+  // A panel animates: keep drawing frames until the next frame() (which clears the request).
+  void request_animation_frame() { animation_requested_ = true; }
   glm::quat axis_demo_rotation() const;
+  // The panels' own state (typed text, interpolation keys, drift run); imgui.ini keeps part of it.
+  PanelState& panel_state() { return panel_state_; }
+
+  // --- Picking ---
+  // Double-click sets the rotation centre to the picked surface point; with axis_demo.pick_point armed, a
+  // click sets the axis demo's pivot instead. The depth is read in the next frame(), after the model is
+  // drawn; a click on the background changes nothing and says so in status().
+  void pick_at(glm::vec2 window_px, bool for_axis_demo);
   // Frames the camera for window_size and fits the ball to the model, as frame() does, then (manage =
   // false) leaves the ball alone: an event script replayed headless owns its geometry from here on.
   void fit_trackball(glm::ivec2 window_size, bool keep_managing);
@@ -116,6 +114,7 @@ class Viewer {
   void draw_overlay(glm::ivec2 window_size);
   void set_view(const glm::quat& orientation);
   void begin_pan(glm::vec2 px);
+  void resolve_pick(glm::ivec2 window_size, glm::ivec2 framebuffer_size, const glm::mat4& view_projection);
 
   Trackball trackball_;
   ViewerSettings settings_;
@@ -127,8 +126,20 @@ class Viewer {
   GpuMesh gpu_mesh_;
   ModelLoader loader_;
   LineBatch world_lines_;
+  LineBatch axis_lines_;
   LineBatch screen_lines_;
-  std::vector<glm::quat> ghosts_;
+  std::vector<GhostCopy> ghosts_;
+  bool hide_model_ = false;
+  float frame_ms_ = 0.0f;
+  bool animation_requested_ = false;
+  PanelState panel_state_;
+
+  // Picking: a pending request, resolved in frame()
+  bool pick_pending_ = false;
+  bool pick_for_axis_ = false;
+  glm::vec2 pick_px_{0.0f};
+  double last_press_s_ = -1.0;
+  glm::vec2 last_press_px_{0.0f};
 
   std::string model_path_;
   Bounds bounds_;

@@ -2,7 +2,10 @@
 
 #include <imgui.h>
 
+#include "math/quaternion.h"
+
 #include "app/key_bindings.h"
+#include "ui/panels.h"
 
 namespace qv {
 namespace {
@@ -12,7 +15,8 @@ void draw_help(Viewer& viewer) {
                           ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   bool open = true;
   if (ImGui::Begin("Keys and mouse", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted("Left drag: rotate   Right/middle drag: pan   Wheel: zoom   Drop a file: open");
+    ImGui::TextUnformatted("Left drag: rotate   Shift+left drag: rotate about one axis   Right/middle drag: pan");
+    ImGui::TextUnformatted("Wheel: zoom   Double-click: rotation centre at the picked point   Drop a file: open");
     ImGui::Separator();
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
       for (const KeyBinding& b : key_bindings()) {
@@ -29,9 +33,10 @@ void draw_help(Viewer& viewer) {
   if (!open) viewer.settings().show_help = false;
 }
 
-void draw_status(Viewer& viewer, float dt_s) {
+void draw_status(Viewer& viewer) {
   ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(8.0f, io.DisplaySize.y - 8.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  // Bottom centre: the panel columns run down both sides.
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 8.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.5f);
   ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
@@ -39,7 +44,7 @@ void draw_status(Viewer& viewer, float dt_s) {
   if (ImGui::Begin("##status", nullptr, flags)) {
     if (viewer.loading())
       ImGui::ProgressBar(viewer.loading_progress(), ImVec2(200.0f, 0.0f), "loading");
-    ImGui::Text("%.1f ms", dt_s * 1000.0f);
+    ImGui::Text("frame %.1f ms", viewer.frame_ms());
     if (!viewer.status().empty()) {
       ImGui::SameLine();
       ImGui::TextUnformatted(viewer.status().c_str());
@@ -48,11 +53,95 @@ void draw_status(Viewer& viewer, float dt_s) {
   ImGui::End();
 }
 
+// --- The panels: the viewer's state in, the panels' requests carried out ---
+
+PanelContext panel_context(Viewer& viewer, float dt_s) {
+  PanelContext c;
+  const Trackball& tb = viewer.trackball();
+  c.orientation = tb.orientation();
+  c.trackball = tb.settings();
+  TrackballStatus& st = c.trackball_status;
+  st.dragging = tb.dragging();
+  st.spinning = tb.spinning();
+  st.snapping = tb.snapping();
+  st.spin_speed_deg_s = glm::degrees(tb.spin_speed_rad_s());
+  st.undo_depth = tb.undo_depth();
+  st.redo_depth = tb.redo_depth();
+  DragOverlay drag = tb.drag_overlay();
+  st.axis_locked = drag.active && drag.axis_locked;
+  st.constrained = drag.constrained;
+  st.axis_camera = drag.axis_camera;
+  c.viewer = &viewer.settings();
+
+  ModelInfo& m = c.model;
+  const ModelSummary& summary = viewer.model_summary();
+  const Bounds& bounds = viewer.model_bounds();
+  m.path = viewer.has_model() ? viewer.model_path() : std::string();
+  m.container = summary.container;
+  m.vertex_count = summary.vertex_count;
+  m.triangle_count = summary.triangle_count;
+  m.mesh_count = summary.mesh_count;
+  m.primitive_count = summary.primitive_count;
+  m.material_count = summary.material_count;
+  m.texture_count = summary.texture_count;
+  m.bounds_min = bounds.min;
+  m.bounds_max = bounds.max;
+  m.center = bounds.center;
+  m.radius = bounds.radius > 0.0f ? bounds.radius : 1.0f;
+  m.warnings = viewer.model_warnings();
+  m.status = viewer.status();
+  m.loading = viewer.loading();
+  m.loading_progress = viewer.loading_progress();
+  c.pivot = viewer.pivot();
+  c.dt_s = dt_s;
+  c.frame_ms = viewer.frame_ms();
+  return c;
+}
+
+void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput& out) {
+  Trackball& tb = viewer.trackball();
+  if (out.trackball_changed) tb.set_settings(context.trackball);
+  if (out.orientation && angle_between(*out.orientation, tb.orientation()) > 0.0f) tb.set_orientation(*out.orientation);
+  double t = viewer.time_s();
+  if (out.undo) viewer.perform(ViewerAction::undo, t);
+  if (out.redo) viewer.perform(ViewerAction::redo, t);
+  if (out.reset) viewer.perform(ViewerAction::reset, t);
+  if (out.snap) viewer.perform(ViewerAction::snap_canonical, t);
+  if (out.reload) viewer.perform(ViewerAction::reload, t);
+  if (out.open_path) viewer.open_model(*out.open_path);
+  if (!out.status.empty()) viewer.set_status(out.status);
+
+  // The lines are in the scene with the object turned (world_lines() is drawn without the orbit).
+  viewer.world_lines().clear();  // the lines of a frame that was not drawn are stale
+  for (const WorldSegment& s : out.lines) viewer.world_lines().segment(s.a, s.b, s.color);
+  // Steady rings and ghosts must not keep the window redrawing: only a change makes the picture stale.
+  PanelState& state = viewer.panel_state();
+  bool scene_changed = out.lines != state.last_lines || out.ghosts != state.last_ghosts ||
+                       out.hide_model != state.last_hide_model;
+  state.last_lines = out.lines;
+  state.last_ghosts = out.ghosts;
+  state.last_hide_model = out.hide_model;
+  viewer.ghosts() = std::move(out.ghosts);
+  viewer.set_hide_model(out.hide_model);
+  if (out.animating) viewer.request_animation_frame();
+  if (out.orientation || out.trackball_changed || scene_changed) viewer.mark_dirty();
+}
+
 }  // namespace
 
 void draw_viewer_panels(Viewer& viewer, float dt_s) {
   if (viewer.settings().show_help) draw_help(viewer);
-  if (viewer.settings().show_panels) draw_status(viewer, dt_s);
+  if (!viewer.settings().show_panels) {
+    // Hidden panels draw nothing into the scene either: the model comes back whole.
+    viewer.ghosts().clear();
+    viewer.set_hide_model(false);
+    return;
+  }
+  PanelContext context = panel_context(viewer, dt_s);
+  PanelOutput out;
+  draw_panels(context, viewer.panel_state(), out);
+  apply_panel_output(viewer, context, out);
+  draw_status(viewer);
 }
 
 }  // namespace qv

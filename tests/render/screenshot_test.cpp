@@ -72,5 +72,19 @@ TEST(ScreenshotSamples, TriangleWithoutIndicesLooksLikeTriangle) {
   expect_render_matches(kSamples + "/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf", "triangle");
 }
 
+// --- The panels, drawn headless by ImGui's OpenGL3 backend under OSMesa (`quatview render --ui`) ---
+TEST(ScreenshotUi, DefaultPanelLayout) {
+  HeadlessOptions options;
+  options.ui = true;
+  options.size = {1280, 800};
+  options.size_given = true;
+  RotationSpecResult spec = parse_rotation_spec("euler:YXZ:-35,25,-10");
+  ASSERT_TRUE(spec.rotation) << spec.error;
+  options.orientation = spec.rotation;
+  HeadlessResult result = render_headless(kBundled, options);
+  ASSERT_TRUE(result.error.empty()) << result.error;
+  EXPECT_TRUE(matches_golden(result.image, kGoldens + "/ui_default.png", result.renderer));
+}
+
 }  // namespace
 }  // namespace qv

@@ -1,0 +1,24 @@
+// axis_panel.h: the Arbitrary axis panel: the rotation by an angle about the line through a pivot point
+// along a direction (the seed's seven-step composite T2 Rz Ry^-1 Rx Ry Rz^-1 T1), done by the vertex
+// shader after the trackball's rotation. The pivot is typed or picked by clicking the model's surface;
+// the axis is drawn through the model; the composite 4x4 matrix and its alpha and beta are shown.
+// A typed NaN or zero direction is refused with the reason and changes nothing.
+#pragma once
+
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "ui/panel_context.h"
+#include "ui/panel_state.h"
+
+namespace qv {
+
+// A typed point or direction, accepted only when finite (and, for a direction, not zero). Returns the
+// reason when refused.
+std::string check_axis_point(const glm::vec3& point);
+std::string check_axis_direction(const glm::vec3& direction);
+
+void draw_axis_panel(const PanelContext& context, AxisPanelState& state, PanelOutput& out);
+
+}  // namespace qv

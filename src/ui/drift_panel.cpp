@@ -1,0 +1,73 @@
+#include "ui/drift_panel.h"
+
+#include <imgui.h>
+
+#include "ui/plot.h"
+
+namespace qv {
+
+void draw_drift_panel(DriftPanelState& s) {
+  ImGui::TextDisabled("the same small rotations, accumulated in float");
+  DriftSettings edit = s.settings;
+  ImGui::InputInt("steps", &edit.steps, 1000, 100000);
+  ImGui::SliderFloat("max step", &edit.max_step_deg, 0.01f, 10.0f, "%.2f deg", ImGuiSliderFlags_Logarithmic);
+  ImGui::InputInt("correct every", &edit.correct_every);
+  int seed = static_cast<int>(edit.seed);
+  ImGui::InputInt("seed", &seed);
+  edit.seed = static_cast<unsigned>(seed);
+  std::string error = validate(edit);
+  if (error.empty()) {
+    s.settings = edit;
+    s.error.clear();
+  } else {
+    s.error = error;  // the run keeps its last usable settings
+  }
+  if (ImGui::Button("Run") || !s.ran) {
+    s.series = run_drift(s.settings);
+    s.ran = true;
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("%d steps", s.settings.steps);
+  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "refused: %s", s.error.c_str());
+  if (!s.series.error.empty()) {
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", s.series.error.c_str());
+    return;
+  }
+  if (s.series.step.empty()) return;
+
+  std::vector<PlotSeries> series = {
+      {"R", s.series.matrix_error, IM_COL32(240, 120, 80, 255)},
+      {"q", s.series.quat_error, IM_COL32(90, 170, 255, 255)},
+      {"R fixed", s.series.matrix_error_corrected, IM_COL32(240, 200, 120, 255)},
+      {"q fixed", s.series.quat_error_corrected, IM_COL32(150, 220, 255, 255)},
+  };
+  PlotOptions options;
+  options.log_y = true;
+  options.size = ImVec2(0.0f, 120.0f);
+  options.x_label = "step";
+  options.y_label = "||R R^T - I|| (R) and ||q| - 1| (q), log scale";
+  draw_plot("drift", series, options);
+  if (ImGui::BeginTable("final", 3, ImGuiTableFlags_Borders)) {
+    ImGui::TableSetupColumn("after the last step");
+    ImGui::TableSetupColumn("raw");
+    ImGui::TableSetupColumn("corrected");
+    ImGui::TableHeadersRow();
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextUnformatted("||R R^T - I||");
+    ImGui::TableSetColumnIndex(1);
+    ImGui::Text("%.2e", s.series.matrix_error.back());
+    ImGui::TableSetColumnIndex(2);
+    ImGui::Text("%.2e", s.series.matrix_error_corrected.back());
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextUnformatted("||q| - 1|");
+    ImGui::TableSetColumnIndex(1);
+    ImGui::Text("%.2e", s.series.quat_error.back());
+    ImGui::TableSetColumnIndex(2);
+    ImGui::Text("%.2e", s.series.quat_error_corrected.back());
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace qv

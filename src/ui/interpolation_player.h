@@ -1,0 +1,57 @@
+// interpolation_player.h: the Interpolation panel's model, without ImGui: two orientations (and optional
+// middle keys for the Bezier spline), the five methods of the seed's comparison, and a player that maps
+// wall-clock time to t in [0, 1] (play, pause, scrub, loop or ping-pong). Times in seconds.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "math/euler.h"
+
+namespace qv {
+
+enum class InterpolationMethod { euler_lerp, matrix_lerp, nlerp, slerp, bezier };
+inline constexpr int kInterpolationMethodCount = 5;
+const char* name_of(InterpolationMethod method);  // "Euler lerp", "matrix lerp", "nlerp", "slerp", "Bezier"
+
+struct InterpolationSetup {
+  glm::dquat from{1.0, 0.0, 0.0, 0.0};  // unit
+  glm::dquat to{1.0, 0.0, 0.0, 0.0};    // unit
+  std::vector<glm::dquat> middle_keys;  // Bezier only: the spline passes through from, these, to
+  EulerConvention convention;           // Euler lerp only
+};
+
+// The orientation at t (unit). Euler lerp interpolates the angles of `convention`; matrix lerp is the
+// entry-wise lerp projected back onto the rotations, which does not exist where the lerped matrix is
+// singular (180 degrees apart at t = 1/2): then nothing. Bezier: De Casteljau's slerp construction on
+// the C1 spline (math/interpolation.h's OrientationSpline) through from, middle_keys, to, t spread evenly
+// over the segments.
+std::optional<glm::dquat> interpolate(InterpolationMethod method, const InterpolationSetup& setup, double t);
+
+// Angular speed (radians per unit t) at `samples` evenly spaced t in [0, 1] (samples >= 2). Points where
+// the method has no orientation are 0 and listed in *gaps when given.
+std::vector<double> angular_speed_curve(InterpolationMethod method, const InterpolationSetup& setup,
+                                        int samples, std::vector<int>* gaps = nullptr);
+
+enum class PlayMode { loop, ping_pong, once };
+
+struct InterpolationPlayer {
+  double t = 0.0;            // in [0, 1]
+  bool playing = false;
+  double duration_s = 2.0;   // from t = 0 to t = 1; > 0
+  PlayMode mode = PlayMode::ping_pong;
+  int direction = 1;         // +1 or -1 (ping-pong)
+};
+
+// Moves t on by dt_s / duration_s; returns whether t changed. Paused, a non-positive or non-finite dt,
+// or a non-positive duration is a no-op. `once` stops at 1 and pauses.
+bool advance(InterpolationPlayer& player, double dt_s);
+// Sets t (clamped to [0, 1]; NaN is ignored) and pauses: dragging the scrub bar takes over from play.
+void scrub(InterpolationPlayer& player, double t);
+// Starts playing; from the end in `once` mode it restarts at 0.
+void play(InterpolationPlayer& player);
+void pause(InterpolationPlayer& player);
+
+}  // namespace qv

@@ -1,0 +1,60 @@
+#include "ui/model_panel.h"
+
+#include <cstring>
+
+#include <imgui.h>
+
+namespace qv {
+
+void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutput& out) {
+  const ModelInfo& m = context.model;
+  ImGui::PushTextWrapPos(0.0f);
+  if (m.path.empty())
+    ImGui::TextDisabled("no model");
+  else
+    ImGui::Text("%s", m.path.c_str());
+  ImGui::PopTextWrapPos();
+  if (!m.path.empty()) {
+    ImGui::Text("%s: %llu vertices, %llu triangles", m.container.empty() ? "model" : m.container.c_str(),
+                static_cast<unsigned long long>(m.vertex_count), static_cast<unsigned long long>(m.triangle_count));
+    ImGui::Text("%d mesh(es), %d primitive(s)", m.mesh_count, m.primitive_count);
+    ImGui::Text("%d material(s), %d texture(s)", m.material_count, m.texture_count);
+    ImGui::Text("min  (%.3g, %.3g, %.3g)", m.bounds_min.x, m.bounds_min.y, m.bounds_min.z);
+    ImGui::Text("max  (%.3g, %.3g, %.3g)", m.bounds_max.x, m.bounds_max.y, m.bounds_max.z);
+    ImGui::Text("sphere radius %.3g", m.radius);
+  }
+  if (m.loading) ImGui::ProgressBar(m.loading_progress, ImVec2(-1.0f, 0.0f), "loading");
+  if (!m.warnings.empty() && ImGui::TreeNode("warnings", "%d warning(s)", static_cast<int>(m.warnings.size()))) {
+    ImGui::PushTextWrapPos(0.0f);
+    for (const std::string& w : m.warnings) ImGui::BulletText("%s", w.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::TreePop();
+  }
+  if (!m.status.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.45f, 1.0f), "%s", m.status.c_str());
+    ImGui::PopTextWrapPos();
+  }
+
+  ImGui::Separator();
+  bool entered = ImGui::InputTextWithHint("##path", ".gltf or .glb path", s.path.data(), s.path.size(),
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Open") || entered) && s.path[0] != '\0') out.open_path = std::string(s.path.data());
+  ImGui::SameLine();
+  ImGui::BeginDisabled(m.path.empty() || m.loading);
+  if (ImGui::Button("Reload")) out.reload = true;
+  ImGui::EndDisabled();
+  if (!s.recent.empty()) {
+    ImGui::TextDisabled("recent");
+    for (const std::string& path : s.recent) {
+      if (ImGui::Selectable(path.c_str(), path == m.path)) {
+        out.open_path = path;
+        std::strncpy(s.path.data(), path.c_str(), s.path.size() - 1);
+      }
+    }
+  }
+  ImGui::TextDisabled("or drop a file on the window");
+}
+
+}  // namespace qv

@@ -1,0 +1,102 @@
+#include "ui/orientation_input.h"
+
+#include <cstdio>
+
+#include "math/axis_angle.h"
+#include "math/quaternion.h"
+#include "math/rotation_matrix.h"
+#include "math/rotation_spec.h"
+
+namespace qv {
+namespace {
+
+constexpr double kRadToDeg = 57.295779513082320876798;
+
+std::string join(const double* values, int count, int digits = 6) {
+  std::string out;
+  char buf[40];
+  for (int i = 0; i < count; ++i) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, std::abs(values[i]) < 5e-9 ? 0.0 : values[i]);  // no "-0", no 1e-17
+    if (i) out += ", ";
+    out += buf;
+  }
+  return out;
+}
+
+// The spec parser names itself ("bad rotation \"quat:...\": why"); the panel's field already says which
+// form it is, so keep only the reason.
+std::string reason_of(const std::string& error) {
+  std::size_t colon = error.find("\": ");
+  return colon == std::string::npos ? error : error.substr(colon + 3);
+}
+
+}  // namespace
+
+OrientationInput parse_orientation_input(OrientationField field, std::string_view text,
+                                         const EulerConvention& convention) {
+  OrientationInput out;
+  std::string spec;
+  switch (field) {
+    case OrientationField::quaternion: spec = "quat:" + std::string(text); break;
+    case OrientationField::rotation_vector: spec = "rotvec:" + std::string(text); break;
+    case OrientationField::matrix: spec = "matrix:" + std::string(text); break;
+    case OrientationField::euler: spec = "euler:" + convention.name() + ":" + std::string(text); break;
+    case OrientationField::spec: spec = std::string(text); break;
+    case OrientationField::axis_angle: {
+      // "x, y, z, DEG" is easier to type than the spec's "x,y,z:DEG"; the last comma becomes the colon.
+      std::size_t last = text.rfind(',');
+      if (last == std::string_view::npos) {
+        out.error = "expected 4 comma-separated numbers (axis x, y, z and the angle in degrees)";
+        return out;
+      }
+      spec = "axis:" + std::string(text.substr(0, last)) + ":" + std::string(text.substr(last + 1));
+      break;
+    }
+  }
+  RotationSpecResult parsed = parse_rotation_spec(spec);
+  if (!parsed.rotation) {
+    out.error = field == OrientationField::spec ? parsed.error : reason_of(parsed.error);
+    return out;
+  }
+  out.rotation = parsed.rotation;
+  return out;
+}
+
+std::string format_orientation_field(OrientationField field, const glm::dquat& q_in,
+                                     const EulerConvention& convention) {
+  glm::dquat q = canonical(normalize_or_identity(q_in));
+  switch (field) {
+    case OrientationField::quaternion: {
+      double v[4] = {q.w, q.x, q.y, q.z};
+      return join(v, 4);
+    }
+    case OrientationField::axis_angle: {
+      AxisAngle aa = quat_to_axis_angle(q);
+      double v[4] = {aa.axis.x, aa.axis.y, aa.axis.z, aa.angle_rad * kRadToDeg};
+      return join(v, 4);
+    }
+    case OrientationField::rotation_vector: {
+      glm::dvec3 r = quat_to_rotvec(q);
+      double v[3] = {r.x, r.y, r.z};
+      return join(v, 3);
+    }
+    case OrientationField::matrix: {
+      glm::dmat3 m = quat_to_matrix(q);
+      double v[9];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) v[3 * r + c] = m[c][r];  // GLM is column-major: m[c][r]
+      return join(v, 9, 8);  // the spec accepts a matrix 1e-6 from orthogonal: 6 digits are not enough
+    }
+    case OrientationField::euler: {
+      EulerAngles e = quat_to_euler(q, convention);
+      double v[3] = {e.angles_rad.x * kRadToDeg, e.angles_rad.y * kRadToDeg, e.angles_rad.z * kRadToDeg};
+      return join(v, 3);
+    }
+    case OrientationField::spec: return orientation_spec(q);
+  }
+  return {};
+}
+
+std::string orientation_spec(const glm::dquat& q) { return format_quat_spec(canonical(normalize_or_identity(q))); }
+
+}  // namespace qv

@@ -1,0 +1,131 @@
+#include "ui/orientation_panel.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <imgui.h>
+
+#include "math/euler.h"
+#include "ui/gimbal_rings.h"
+#include "ui/orientation_input.h"
+
+namespace qv {
+
+bool draw_convention_combo(int& index) {
+  const std::vector<EulerConvention>& all = all_euler_conventions();
+  if (index < 0 || index >= static_cast<int>(all.size())) index = 0;
+  bool changed = false;
+  std::string current = all[index].name() + (all[index].intrinsic ? "  intrinsic" : "  extrinsic");
+  if (ImGui::BeginCombo("convention", current.c_str())) {
+    for (int i = 0; i < static_cast<int>(all.size()); ++i) {
+      std::string label = all[i].name() + (all[i].intrinsic ? "  intrinsic" : "  extrinsic") +
+                          (all[i].is_proper() ? ", proper Euler" : ", Tait-Bryan");
+      if (ImGui::Selectable(label.c_str(), i == index)) {
+        changed = i != index;
+        index = i;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("uppercase: intrinsic (about the turned axes)\nlowercase: extrinsic (about the fixed axes)");
+  return changed;
+}
+
+void draw_orientation_panel(const PanelContext& context, PanelState& state, PanelOutput& out) {
+  OrientationPanelState& s = state.orientation;
+  if (draw_convention_combo(state.convention_index)) state.settings_dirty = true;
+  const EulerConvention& convention = all_euler_conventions()[state.convention_index];
+  glm::dquat q(context.orientation);
+
+  struct Row {
+    OrientationField field;
+    const char* label;
+    const char* hint;
+  };
+  static const Row rows[] = {
+      {OrientationField::quaternion, "quat", "quaternion w, x, y, z (normalised)"},
+      {OrientationField::axis_angle, "axis, deg", "axis x, y, z and the angle in degrees"},
+      {OrientationField::rotation_vector, "rot. vector", "rotation vector x, y, z: the axis times the angle in radians"},
+      {OrientationField::euler, "Euler deg", "Euler angles a, b, c in the convention above, degrees"},
+      {OrientationField::matrix, "matrix", "9 numbers, row-major, acting on column vectors"},
+      {OrientationField::spec, "SPEC", "any `quatview rotation` SPEC, e.g. axis:0,1,0:90"},
+  };
+  ImGui::TextDisabled("Type into a field; Enter sets the orientation");
+  ImGui::PushItemWidth(-84.0f);  // the numbers need the width more than the labels
+  for (const Row& row : rows) {
+    int i = static_cast<int>(row.field);
+    auto& buf = s.text[static_cast<std::size_t>(i)];
+    bool refused = !s.error[i].empty();
+    if (refused) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.45f, 0.12f, 0.12f, 1.0f));
+    bool entered = false;
+    if (row.field == OrientationField::matrix) {
+      entered = ImGui::InputTextMultiline(row.label, buf.data(), buf.size(), ImVec2(-84.0f, ImGui::GetTextLineHeight() * 3.0f + ImGui::GetStyle().FramePadding.y * 2.0f),
+                                          ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CtrlEnterForNewLine);
+    } else {
+      entered = ImGui::InputText(row.label, buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    }
+    if (refused) ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.hint);
+    if (ImGui::IsItemActivated()) s.keep_text[i] = false;
+    if (entered) {
+      // The matrix is shown on three lines; line breaks separate rows like commas.
+      std::string text(buf.data());
+      for (std::size_t k = 0; k < text.size(); ++k)
+        if (text[k] == '\n') text[k] = ',';
+      OrientationInput parsed = parse_orientation_input(row.field, text, convention);
+      if (parsed.rotation) {
+        out.orientation = glm::quat(*parsed.rotation);
+        s.error[i].clear();
+        s.keep_text[i] = false;
+      } else {
+        s.error[i] = parsed.error;
+        s.keep_text[i] = true;
+      }
+    }
+    if (!ImGui::IsItemActive() && !s.keep_text[i]) {
+      // In step with the live orientation whenever the user is not typing here.
+      s.error[i].clear();
+      std::string text = format_orientation_field(row.field, q, convention);
+      if (row.field == OrientationField::matrix) {
+        // Three rows on three lines: the comma after every third number becomes a line break.
+        int commas = 0;
+        for (char& c : text)
+          if (c == ',' && ++commas % 3 == 0) c = '\n';
+        std::string tidy;
+        for (std::size_t k = 0; k < text.size(); ++k)
+          if (!(text[k] == ' ' && k > 0 && text[k - 1] == '\n')) tidy += text[k];
+        text = tidy;
+      }
+      std::strncpy(buf.data(), text.c_str(), buf.size() - 1);
+      buf[buf.size() - 1] = '\0';
+    }
+    if (!s.error[i].empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "refused: %s", s.error[i].c_str());
+      ImGui::PopTextWrapPos();
+    }
+  }
+
+  ImGui::PopItemWidth();
+  if (ImGui::Button("Copy SPEC")) {
+    s.copied = orientation_spec(q);
+    ImGui::SetClipboardText(s.copied.c_str());
+    out.status = "copied " + s.copied;
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("quatview rotation %s", orientation_spec(q).c_str());
+  ImGui::SameLine();
+  if (ImGui::Button("Identity")) out.orientation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+
+  EulerAngles euler = quat_to_euler(q, convention);
+  double margin_deg = gimbal_lock_margin_rad(euler.angles_rad.y, convention) * 57.29577951308232;
+  if (margin_deg < kGimbalWarningDeg) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.2f, 1.0f),
+                       "gimbal lock%s: middle angle %.2f deg from singular; only the sum or difference of "
+                       "the other two is defined", euler.gimbal_lock ? "" : " near", margin_deg);
+    ImGui::PopTextWrapPos();
+  }
+}
+
+}  // namespace qv

@@ -1,0 +1,78 @@
+// panel_context.h: what the panels read and edit in one frame, and what they hand back. The panels
+// never reach into the viewer: the host fills a PanelContext, runs draw_panels(), and carries out the
+// PanelOutput (set the orientation, apply trackball settings, open a file, draw lines and ghosts).
+// Orientations are unit object-to-world quaternions; world units are the model's.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "trackball/trackball_settings.h"
+#include "ui/viewer_settings.h"
+#include "ui/world_segment.h"
+
+namespace qv {
+
+struct TrackballStatus {
+  bool dragging = false;
+  bool spinning = false;
+  bool snapping = false;
+  double spin_speed_deg_s = 0.0;
+  std::size_t undo_depth = 0;
+  std::size_t redo_depth = 0;
+  bool axis_locked = false;       // a Shift constraint or a snapped axis is in effect in this drag
+  bool constrained = false;       // ... and it is Shift's constraint
+  glm::vec3 axis_camera{0.0f};    // the locked axis, camera space (unit)
+};
+
+// The loaded model as the Model panel shows it (the host copies it from its loader's summary).
+struct ModelInfo {
+  std::string path;               // empty: no model
+  std::string container;          // "glb", "gltf", ...
+  std::uint64_t vertex_count = 0;
+  std::uint64_t triangle_count = 0;
+  int mesh_count = 0;
+  int primitive_count = 0;
+  int material_count = 0;
+  int texture_count = 0;
+  glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
+  glm::vec3 center{0.0f};         // bounding-sphere centre, world units
+  float radius = 1.0f;            // bounding-sphere radius, world units (> 0)
+  std::vector<std::string> warnings;
+  std::string status;             // the viewer's last error or notice
+  bool loading = false;
+  float loading_progress = 0.0f;  // [0, 1]
+};
+
+struct PanelContext {
+  glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  // the trackball's, now
+  TrackballSettings trackball;                     // a copy the Trackball panel edits
+  TrackballStatus trackball_status;
+  ViewerSettings* viewer = nullptr;                // edited in place (required)
+  ModelInfo model;
+  glm::vec3 pivot{0.0f};                           // the rotation centre, world units
+  float dt_s = 0.0f;                               // since the last frame (animation)
+  float frame_ms = 0.0f;                           // the frame-time readout
+};
+
+struct PanelOutput {
+  std::optional<glm::quat> orientation;  // set the trackball's orientation (no undo step)
+  bool trackball_changed = false;        // PanelContext::trackball was edited and validates
+  bool undo = false, redo = false, reset = false, snap = false;
+  std::optional<std::string> open_path;  // open this model
+  bool reload = false;
+  std::string status;                    // a notice for the status line (e.g. "copied ...")
+
+  // Drawn this frame in the scene.
+  std::vector<WorldSegment> lines;
+  std::vector<GhostCopy> ghosts;
+  bool hide_model = false;               // the ghosts replace the model (comparison strips)
+  bool animating = false;                // a panel animates: the host must draw the next frame too
+};
+
+}  // namespace qv

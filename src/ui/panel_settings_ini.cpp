@@ -1,0 +1,137 @@
+#include "ui/panel_settings_ini.h"
+
+#include <cstdio>
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include "math/euler.h"
+#include "math/rotation_spec.h"
+#include "ui/recent_files.h"
+
+namespace qv {
+namespace {
+
+constexpr const char* kTypeName = "quatview";
+
+std::string quat_text(const glm::dquat& q) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g", q.w, q.x, q.y, q.z);
+  return buf;
+}
+
+std::optional<int> parse_int(std::string_view text, int lo, int hi) {
+  std::optional<double> v = parse_number(text);
+  if (!v || *v != static_cast<double>(static_cast<long long>(*v)) || *v < lo || *v > hi) return std::nullopt;
+  return static_cast<int>(*v);
+}
+
+}  // namespace
+
+std::string format_panel_settings(const PanelState& s) {
+  std::string out;
+  auto line = [&](const char* key, const std::string& value) { out += std::string(key) + "=" + value + "\n"; };
+  line("convention", all_euler_conventions()[s.convention_index].name());
+  line("method", std::to_string(static_cast<int>(s.interpolation.method)));
+  line("from", quat_text(s.interpolation.setup.from));
+  line("to", quat_text(s.interpolation.setup.to));
+  line("compare", std::to_string(static_cast<int>(s.interpolation.compare)));
+  line("rings", s.gimbal.show_rings ? "1" : "0");
+  line("drift_steps", std::to_string(s.drift.settings.steps));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", s.drift.settings.max_step_deg);
+  line("drift_max_step_deg", buf);
+  line("drift_correct_every", std::to_string(s.drift.settings.correct_every));
+  // Oldest first, so that reading them back with add_recent_file rebuilds the same order.
+  for (auto it = s.model.recent.rbegin(); it != s.model.recent.rend(); ++it) line("recent", *it);
+  return out;
+}
+
+bool read_panel_setting_line(PanelState& s, std::string_view line) {
+  std::size_t eq = line.find('=');
+  if (eq == std::string_view::npos) return false;
+  std::string_view key = line.substr(0, eq), value = line.substr(eq + 1);
+  while (!value.empty() && (value.back() == '\r' || value.back() == '\n')) value.remove_suffix(1);
+  if (key == "convention") {
+    std::optional<EulerConvention> c = parse_euler_convention(value);
+    if (!c) return false;
+    const auto& all = all_euler_conventions();
+    for (int i = 0; i < static_cast<int>(all.size()); ++i)
+      if (all[i] == *c) s.convention_index = i;
+    return true;
+  }
+  if (key == "method") {
+    auto v = parse_int(value, 0, kInterpolationMethodCount - 1);
+    if (!v) return false;
+    s.interpolation.method = static_cast<InterpolationMethod>(*v);
+    return true;
+  }
+  if (key == "from" || key == "to") {
+    RotationSpecResult r = parse_rotation_spec("quat:" + std::string(value));
+    if (!r.rotation) return false;
+    (key == "from" ? s.interpolation.setup.from : s.interpolation.setup.to) = *r.rotation;
+    return true;
+  }
+  if (key == "compare") {
+    auto v = parse_int(value, 0, 2);
+    if (!v) return false;
+    s.interpolation.compare = static_cast<CompareMode>(*v);
+    return true;
+  }
+  if (key == "rings") {
+    auto v = parse_int(value, 0, 1);
+    if (!v) return false;
+    s.gimbal.show_rings = *v == 1;
+    return true;
+  }
+  if (key == "drift_steps" || key == "drift_correct_every" || key == "drift_max_step_deg") {
+    DriftSettings d = s.drift.settings;
+    std::optional<double> v = parse_number(value);
+    if (!v) return false;
+    if (key == "drift_steps") {
+      auto i = parse_int(value, 1, 10000000);
+      if (!i) return false;
+      d.steps = *i;
+    } else if (key == "drift_correct_every") {
+      auto i = parse_int(value, 1, 1 << 30);
+      if (!i) return false;
+      d.correct_every = *i;
+    } else {
+      d.max_step_deg = static_cast<float>(*v);
+    }
+    if (!validate(d).empty()) return false;
+    s.drift.settings = d;
+    return true;
+  }
+  if (key == "recent") {
+    if (value.empty()) return false;
+    add_recent_file(s.model.recent, std::string(value));
+    s.model.last_added.clear();
+    return true;
+  }
+  return false;
+}
+
+void register_panel_settings_handler(PanelState* state) {
+  ImGuiID hash = ImHashStr(kTypeName);
+  if (ImGui::FindSettingsHandler(kTypeName)) return;
+  ImGuiSettingsHandler handler;
+  handler.TypeName = kTypeName;
+  handler.TypeHash = hash;
+  handler.UserData = state;
+  handler.ReadOpenFn = [](ImGuiContext*, ImGuiSettingsHandler* h, const char* name) -> void* {
+    return std::string_view(name) == "Panels" ? h->UserData : nullptr;
+  };
+  handler.ReadLineFn = [](ImGuiContext*, ImGuiSettingsHandler*, void* entry, const char* line) {
+    if (entry) read_panel_setting_line(*static_cast<PanelState*>(entry), line);
+  };
+  handler.WriteAllFn = [](ImGuiContext*, ImGuiSettingsHandler* h, ImGuiTextBuffer* buf) {
+    std::string text = format_panel_settings(*static_cast<PanelState*>(h->UserData));
+    buf->appendf("[%s][Panels]\n", kTypeName);
+    buf->append(text.c_str());
+    buf->append("\n");
+  };
+  ImGui::GetCurrentContext()->SettingsHandlers.push_back(handler);
+}
+
+}  // namespace qv

@@ -1,0 +1,23 @@
+// panel_settings_ini.h: the panel choices kept between runs, in imgui.ini beside ImGui's window layout,
+// as one "[quatview][Panels]" entry of key=value lines: the Euler convention, the interpolation method,
+// orientations 1 and 2, the comparison mode, the gimbal rings toggle, the drift settings and the recent
+// files. Unknown keys and bad values are skipped (an old or hand-edited file never breaks the viewer).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "ui/panel_state.h"
+
+namespace qv {
+
+// The entry's lines ("key=value\n" each), without the "[quatview][Panels]" header.
+std::string format_panel_settings(const PanelState& state);
+// One line of the entry; returns false when it was skipped (unknown key or unusable value).
+bool read_panel_setting_line(PanelState& state, std::string_view line);
+
+// Registers the handler with the current ImGui context, once (later calls do nothing). Call before the
+// first ImGui::NewFrame, which is when ImGui reads the ini file; `state` must outlive the context.
+void register_panel_settings_handler(PanelState* state);
+
+}  // namespace qv

@@ -1,0 +1,80 @@
+// panel_state.h: the panels' own state that outlives a frame: typed text, the chosen Euler convention,
+// the interpolation keys and player, the drift run, recent files. The viewer owns one; the panel
+// choices worth keeping are written to imgui.ini (panel_settings_ini.h) next to ImGui's window layout.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "ui/drift_experiment.h"
+#include "ui/interpolation_player.h"
+#include "ui/world_segment.h"
+
+namespace qv {
+
+enum class CompareMode { off, side_by_side, strips };
+
+struct OrientationPanelState {
+  static constexpr int kFields = 6;   // OrientationField values
+  std::array<std::array<char, 512>, kFields> text{};  // the edit buffers
+  std::array<bool, kFields> keep_text{};  // show the refused text until the field is edited again
+  std::array<std::string, kFields> error;  // the last refusal per field
+  std::string copied;                      // the last SPEC put on the clipboard
+};
+
+struct GimbalPanelState {
+  bool show_rings = false;             // off by default: the rings crowd the default view
+  glm::dvec3 angles_deg{0.0};           // the sliders (kept, so a locked pose keeps its split)
+  glm::quat shown{1.0f, 0.0f, 0.0f, 0.0f};  // the orientation the sliders were last in step with
+  bool synced = false;
+};
+
+struct InterpolationPanelState {
+  InterpolationSetup setup;             // convention: copied from the panel's convention each frame
+  InterpolationMethod method = InterpolationMethod::slerp;
+  InterpolationPlayer player;
+  CompareMode compare = CompareMode::off;
+  int strip_samples = 5;                // orientations per strip, 2 .. 9
+  bool drives_model = false;            // play or scrub moved the model since the last drag
+};
+
+struct AxisPanelState {
+  glm::vec3 point_edit{0.0f};           // the typed values, taken once they are usable
+  glm::vec3 direction_edit{0.0f, 1.0f, 0.0f};
+  bool editing = false;
+  std::string error;
+};
+
+struct DriftPanelState {
+  DriftSettings settings;
+  DriftSeries series;                   // empty until run
+  bool ran = false;
+  std::string error;
+};
+
+struct ModelPanelState {
+  std::array<char, 1024> path{};        // the "open" field
+  std::vector<std::string> recent;      // newest first
+  std::string last_added;               // the path last put on the recent list
+};
+
+struct PanelState {
+  int convention_index = 0;             // into all_euler_conventions(); shared by every panel
+  OrientationPanelState orientation;
+  GimbalPanelState gimbal;
+  InterpolationPanelState interpolation;
+  AxisPanelState axis;
+  DriftPanelState drift;
+  ModelPanelState model;
+  bool settings_dirty = false;          // something imgui.ini keeps changed: save it
+  // What the panels put in the scene last frame: the host redraws only when this changes.
+  std::vector<WorldSegment> last_lines;
+  std::vector<GhostCopy> last_ghosts;
+  bool last_hide_model = false;
+};
+
+}  // namespace qv

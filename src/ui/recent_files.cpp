@@ -1,0 +1,14 @@
+#include "ui/recent_files.h"
+
+#include <algorithm>
+
+namespace qv {
+
+void add_recent_file(std::vector<std::string>& recent, const std::string& path, std::size_t max_count) {
+  if (path.empty()) return;
+  recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
+  recent.insert(recent.begin(), path);
+  if (recent.size() > max_count) recent.resize(max_count);
+}
+
+}  // namespace qv

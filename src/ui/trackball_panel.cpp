@@ -1,0 +1,109 @@
+#include "ui/trackball_panel.h"
+
+#include <imgui.h>
+
+namespace qv {
+namespace {
+
+template <typename Enum>
+bool enum_combo(const char* label, Enum& value, std::initializer_list<Enum> choices) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, name_of(value))) {
+    for (Enum choice : choices) {
+      if (ImGui::Selectable(name_of(choice), choice == value)) {
+        changed = choice != value;
+        value = choice;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+const char* axis_name(glm::vec3 a) {
+  glm::vec3 m = glm::abs(a);
+  if (m.x >= m.y && m.x >= m.z) return "x";
+  return m.y >= m.z ? "y" : "z";
+}
+
+}  // namespace
+
+void draw_trackball_panel(PanelContext& context, PanelOutput& out) {
+  TrackballSettings s = context.trackball;
+  ViewerSettings& viewer = *context.viewer;
+  bool changed = false;
+
+  ImGui::TextDisabled("Left drag rotates; Shift+drag locks to an axis");
+  changed |= enum_combo("variant", s.mode, {DragMode::absolute, DragMode::incremental});
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("absolute: from the press point, path independent\nincremental: event by event, path dependent");
+  changed |= enum_combo("surface", s.surface, {ProjectionSurface::sphere, ProjectionSurface::bell, ProjectionSurface::arcball});
+  ImGui::BeginDisabled(s.surface == ProjectionSurface::arcball);
+  changed |= enum_combo("angle rule", s.angle, {ArcAngle::single, ArcAngle::doubled});
+  ImGui::EndDisabled();
+  if (s.surface == ProjectionSurface::arcball) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(doubled)");
+  }
+  changed |= enum_combo("ball", s.ball, {BallShape::circle, BallShape::ellipse});
+  ImGui::Checkbox("ball = model silhouette", &viewer.ball_follows_model);
+  ImGui::BeginDisabled(viewer.ball_follows_model);
+  changed |= ImGui::SliderFloat("radius", &s.radius_fraction, 0.1f, 2.0f, "%.2f of half side");
+  ImGui::EndDisabled();
+  changed |= ImGui::SliderFloat("gain", &s.gain, 0.1f, 4.0f, "%.2fx angle");
+
+  ImGui::Separator();
+  changed |= ImGui::Checkbox("spin after a flick", &s.spin);
+  ImGui::BeginDisabled(!s.spin);
+  changed |= ImGui::SliderFloat("half-life", &s.spin_half_life_s, 0.0f, 5.0f, s.spin_half_life_s == 0.0f ? "constant" : "%.2f s");
+  changed |= ImGui::SliderFloat("max spin", &s.max_spin_deg_s, 10.0f, 2000.0f, "%.0f deg/s");
+  ImGui::EndDisabled();
+
+  ImGui::Separator();
+  changed |= ImGui::SliderFloat("axis snap", &s.snap_deg, 0.0f, 45.0f, s.snap_deg == 0.0f ? "off" : "%.1f deg");
+  changed |= enum_combo("axis frame", s.frame, {RotationFrame::world, RotationFrame::object});
+  changed |= ImGui::SliderFloat("snap time", &s.snap_duration_s, 0.0f, 2.0f, "%.2f s");
+  const TrackballStatus& st = context.trackball_status;
+  if (st.axis_locked)
+    ImGui::TextColored(ImVec4(0.3f, 1.0f, 0.5f, 1.0f), "constraint: %s axis (%s)", axis_name(st.axis_camera),
+                       st.constrained ? "Shift" : "snapped");
+  else
+    ImGui::TextDisabled("constraint: none (hold Shift at the press)");
+
+  ImGui::Separator();
+  int orbit = viewer.orbit_camera ? 1 : 0;
+  ImGui::RadioButton("rotate object", &orbit, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("orbit camera", &orbit, 1);
+  viewer.orbit_camera = orbit == 1;
+  ImGui::Checkbox("overlay: ball, seam, arc, axis", &viewer.show_overlay);
+
+  ImGui::BeginDisabled(st.undo_depth == 0);
+  if (ImGui::Button("Undo")) out.undo = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(st.redo_depth == 0);
+  if (ImGui::Button("Redo")) out.redo = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) out.reset = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Snap")) out.snap = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("slerp to the nearest of the 24 axis-aligned orientations");
+  if (st.spinning) {
+    ImGui::SameLine();
+    ImGui::Text("spin %.0f deg/s", st.spin_speed_deg_s);
+  }
+
+  if (changed) {
+    std::string error = validate(s);
+    if (error.empty()) {
+      context.trackball = s;
+      out.trackball_changed = true;
+    } else {
+      out.status = error;  // the slider's value is refused; the trackball keeps its settings
+    }
+  }
+}
+
+}  // namespace qv

@@ -1,0 +1,34 @@
+// viewer_settings.h: the viewer's own options (beyond the trackball's), which the panels edit in place:
+// what is drawn, how the trackball's rotation is applied, and the arbitrary-axis demo. World units are
+// the model's (glTF metres); angles at this edge are in degrees and speeds in degrees per second.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace qv {
+
+// The rotation about an arbitrary axis through a point, done by the vertex shader's second stage
+// (shaders/mesh.vert: u_axis_rotation about u_axis_pivot).
+struct AxisDemoSettings {
+  bool enabled = false;
+  glm::vec3 point{0.0f};              // world units; set to the model centre when a model opens
+  glm::vec3 direction{0.0f, 1.0f, 0.0f};  // any non-zero length; a zero axis draws no rotation
+  float angle_deg = 0.0f;
+  bool animate = false;
+  float speed_deg_s = 45.0f;
+  bool draw_axis = true;
+  bool pick_point = false;            // armed: the next left click on the model sets `point`
+};
+
+struct ViewerSettings {
+  bool show_overlay = true;       // ball silhouette, Bell's seam, drag arc, constraint axis
+  bool show_panels = true;
+  bool show_help = false;
+  bool dock_panels = true;        // panels stacked at the left and right edges; off: free, moved by hand
+  bool orbit_camera = false;      // false: the trackball rotates the object; true: the camera orbits it
+  bool ball_follows_model = true; // the ball is the model's projected bounding sphere
+  glm::vec3 background{0.13f, 0.14f, 0.16f};
+  AxisDemoSettings axis_demo;
+};
+
+}  // namespace qv

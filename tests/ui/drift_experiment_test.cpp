@@ -1,0 +1,98 @@
+// Tests of ui/drift_experiment.h: correction keeps both representations on the rotations, and without
+// it the float matrix drifts further than the float quaternion (REFERENCE.md: ~1e-3 against ~6e-4 after
+// 1e6 steps). The measures are checked on hand-built inputs.
+#include "ui/drift_experiment.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace qv {
+namespace {
+
+TEST(DriftMeasures, OrthogonalityErrorOfAStretchIsTwoEpsPlusEpsSquared) {
+  // diag(1 + e, 1, 1): M M^T - I = diag(2e + e^2, 0, 0), whose Frobenius norm is 2e + e^2.
+  const float e = 1.0f / 1024.0f;  // exact in float
+  glm::mat3 m(1.0f);
+  m[0][0] = 1.0f + e;
+  EXPECT_NEAR(orthogonality_error(m), 2.0 * e + double(e) * e, 1e-15);
+  EXPECT_EQ(orthogonality_error(glm::mat3(1.0f)), 0.0);
+}
+
+TEST(DriftMeasures, NormErrorIsDistanceOfTheLengthFromOne) {
+  EXPECT_EQ(norm_error(glm::quat(2.0f, 0.0f, 0.0f, 0.0f)), 1.0);
+  EXPECT_NEAR(norm_error(glm::quat(0.6f, 0.0f, 0.8f, 0.0f)), 0.0, 1e-7);  // 3-4-5
+}
+
+TEST(DriftMeasures, ReorthonormalizeGivesARotationKeepingTheFirstColumnsDirection) {
+  glm::mat3 m(glm::vec3(2.0f, 0.1f, 0.0f), glm::vec3(0.3f, 1.5f, 0.2f), glm::vec3(0.0f, 0.0f, 7.0f));
+  glm::mat3 r = reorthonormalize(m);
+  EXPECT_LT(orthogonality_error(r), 1e-6);
+  EXPECT_GT(glm::determinant(r), 0.0f);
+  EXPECT_NEAR(glm::dot(r[0], glm::normalize(m[0])), 1.0f, 1e-6f);
+}
+
+TEST(Drift, CorrectionKeepsBothErrorsAtRoundingLevel) {
+  DriftSettings s;
+  s.steps = 200000;
+  DriftSeries r = run_drift(s);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  for (std::size_t i = 0; i < r.step.size(); ++i) {
+    EXPECT_LT(r.matrix_error_corrected[i], 2e-6) << "step " << r.step[i];
+    EXPECT_LT(r.quat_error_corrected[i], 5e-7) << "step " << r.step[i];
+  }
+}
+
+TEST(Drift, WithoutCorrectionTheMatrixDriftsMoreThanTheQuaternion) {
+  for (unsigned seed : {1u, 2u, 3u, 4u}) {
+    DriftSettings s;
+    s.steps = 300000;
+    s.seed = seed;
+    DriftSeries r = run_drift(s);
+    ASSERT_TRUE(r.error.empty());
+    double m = r.matrix_error.back(), q = r.quat_error.back();
+    EXPECT_GT(m, q) << "seed " << seed;
+    // Both leave rounding level by orders of magnitude: the accumulation, not one step, is the cause.
+    EXPECT_GT(m, 100.0 * r.matrix_error_corrected.back()) << "seed " << seed;
+    EXPECT_GT(q, 10.0 * r.quat_error_corrected.back()) << "seed " << seed;
+    EXPECT_GT(m, 1e-5);
+  }
+}
+
+TEST(Drift, SamplesAreSpreadOverTheRunAndEndAtTheLastStep) {
+  DriftSettings s;
+  s.steps = 1000;
+  s.samples = 7;
+  DriftSeries r = run_drift(s);
+  ASSERT_EQ(r.step.size(), 7u);
+  ASSERT_EQ(r.matrix_error.size(), 7u);
+  EXPECT_EQ(r.step.back(), 1000);
+  for (std::size_t i = 1; i < r.step.size(); ++i) EXPECT_GT(r.step[i], r.step[i - 1]);
+}
+
+TEST(Drift, SameSeedSameStreamOtherSeedOtherStream) {
+  DriftSettings s;
+  s.steps = 5000;
+  DriftSeries a = run_drift(s), b = run_drift(s);
+  EXPECT_EQ(a.matrix_error, b.matrix_error);
+  s.seed = 99;
+  EXPECT_NE(run_drift(s).matrix_error, a.matrix_error);
+}
+
+TEST(Drift, BadSettingsAreRefusedWithASentenceAndNoData) {
+  DriftSettings s;
+  s.steps = 0;
+  DriftSeries r = run_drift(s);
+  EXPECT_NE(r.error.find("steps"), std::string::npos);
+  EXPECT_TRUE(r.step.empty());
+  s = {};
+  s.max_step_deg = std::nanf("");
+  EXPECT_NE(validate(s).find("step angle"), std::string::npos);
+  s = {};
+  s.correct_every = 0;
+  EXPECT_FALSE(validate(s).empty());
+  EXPECT_TRUE(validate(DriftSettings{}).empty());
+}
+
+}  // namespace
+}  // namespace qv

@@ -1,0 +1,78 @@
+// Tests of ui/orientation_input.h: every field's text parses back to the orientation it shows, and a
+// typed non-rotation or NaN is refused with a reason (the panel then changes nothing).
+#include "ui/orientation_input.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "math/quaternion.h"
+#include "math/rotation_spec.h"
+
+namespace qv {
+namespace {
+
+const OrientationField kFields[] = {OrientationField::quaternion, OrientationField::axis_angle,
+                                    OrientationField::rotation_vector, OrientationField::matrix,
+                                    OrientationField::euler, OrientationField::spec};
+
+TEST(OrientationInput, EveryFieldRoundTripsInEveryConvention) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n;
+  for (const EulerConvention& c : all_euler_conventions()) {
+    for (int i = 0; i < 10; ++i) {
+      glm::dquat q = glm::normalize(glm::dquat(n(rng), n(rng), n(rng), n(rng)));
+      for (OrientationField f : kFields) {
+        std::string text = format_orientation_field(f, q, c);
+        OrientationInput back = parse_orientation_input(f, text, c);
+        ASSERT_TRUE(back.rotation) << text << ": " << back.error;
+        // %.6g: an angle of 100..180 degrees keeps 3 decimals, so each is off by up to 5e-4 deg = 8.7e-6
+        // rad and three Euler angles by up to 2.6e-5 rad; the other forms are closer.
+        EXPECT_LT(angle_between(*back.rotation, q), 3e-5) << c.name() << " " << text;
+        if (f == OrientationField::spec) {
+          EXPECT_LT(angle_between(*back.rotation, q), 1e-15);
+        }
+      }
+    }
+  }
+}
+
+void expect_refused(OrientationField f, const std::string& text, const std::string& reason_part) {
+  OrientationInput r = parse_orientation_input(f, text, *parse_euler_convention("XYZ"));
+  EXPECT_FALSE(r.rotation) << text;
+  EXPECT_NE(r.error.find(reason_part), std::string::npos) << "\"" << text << "\" gave: " << r.error;
+}
+
+TEST(OrientationInput, NonRotationsAndNaNAreRefusedWithTheReason) {
+  expect_refused(OrientationField::quaternion, "nan, 0, 0, 0", "finite");
+  expect_refused(OrientationField::quaternion, "0, 0, 0, 0", "zero quaternion");
+  expect_refused(OrientationField::quaternion, "1, 0, 0", "4");
+  expect_refused(OrientationField::axis_angle, "0, 0, 0, 90", "zero");
+  expect_refused(OrientationField::axis_angle, "1, 0, 0, inf", "finite");
+  expect_refused(OrientationField::axis_angle, "", "4 comma-separated");
+  expect_refused(OrientationField::rotation_vector, "1, x, 0", "finite");
+  expect_refused(OrientationField::euler, "10, 20", "3");
+  // A scaled matrix is not a rotation: R R^T = 4 I.
+  OrientationInput scaled = parse_orientation_input(OrientationField::matrix, "2,0,0, 0,2,0, 0,0,2",
+                                                    *parse_euler_convention("XYZ"));
+  EXPECT_FALSE(scaled.rotation);
+  EXPECT_FALSE(scaled.error.empty());
+  // A reflection has det -1.
+  EXPECT_FALSE(parse_orientation_input(OrientationField::matrix, "-1,0,0, 0,1,0, 0,0,1",
+                                       *parse_euler_convention("XYZ")).rotation);
+  expect_refused(OrientationField::spec, "banana", "bad rotation");
+}
+
+TEST(OrientationInput, AxisAngleTakesDegreesAndTheSpecIsExact) {
+  OrientationInput r = parse_orientation_input(OrientationField::axis_angle, "0, 2, 0, 90", *parse_euler_convention("XYZ"));
+  ASSERT_TRUE(r.rotation);
+  EXPECT_LT(angle_between(*r.rotation, glm::angleAxis(1.5707963267948966, glm::dvec3(0, 1, 0))), 1e-15);
+  glm::dquat q = glm::normalize(glm::dquat(-0.3, 0.1, 0.9, -0.2));
+  RotationSpecResult back = parse_rotation_spec(orientation_spec(q));
+  ASSERT_TRUE(back.rotation);
+  EXPECT_LT(angle_between(*back.rotation, q), 1e-15);  // %.17g: exact up to the final renormalisation
+  EXPECT_GE(back.rotation->w, 0.0);  // canonical: one text per rotation
+}
+
+}  // namespace
+}  // namespace qv

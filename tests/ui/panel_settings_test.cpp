@@ -1,0 +1,79 @@
+// Tests of ui/panel_settings_ini.h and ui/recent_files.h: the panel choices survive a write and read
+// through imgui.ini, bad lines are skipped without touching the state, and the recent list stays
+// newest first without duplicates.
+#include "ui/panel_settings_ini.h"
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "math/quaternion.h"
+#include "ui/recent_files.h"
+
+namespace qv {
+namespace {
+
+PanelState read_all(const std::string& text) {
+  PanelState s;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) read_panel_setting_line(s, line);
+  return s;
+}
+
+TEST(PanelSettings, ChoicesRoundTripThroughTheIniText) {
+  PanelState s;
+  s.convention_index = 17;
+  s.interpolation.method = InterpolationMethod::bezier;
+  s.interpolation.setup.from = glm::normalize(glm::dquat(0.3, -0.1, 0.8, 0.2));
+  s.interpolation.setup.to = glm::normalize(glm::dquat(0.1, 0.9, 0.1, -0.4));
+  s.interpolation.compare = CompareMode::strips;
+  s.gimbal.show_rings = true;
+  s.drift.settings.steps = 12345;
+  s.drift.settings.max_step_deg = 0.25f;
+  s.drift.settings.correct_every = 10;
+  s.model.recent = {"/c.glb", "/b.gltf", "/a.glb"};
+
+  PanelState back = read_all(format_panel_settings(s));
+  EXPECT_EQ(back.convention_index, 17);
+  EXPECT_EQ(back.interpolation.method, InterpolationMethod::bezier);
+  EXPECT_EQ(angle_between(back.interpolation.setup.from, s.interpolation.setup.from), 0.0);
+  EXPECT_EQ(angle_between(back.interpolation.setup.to, s.interpolation.setup.to), 0.0);
+  EXPECT_EQ(back.interpolation.compare, CompareMode::strips);
+  EXPECT_TRUE(back.gimbal.show_rings);
+  EXPECT_EQ(back.drift.settings.steps, 12345);
+  EXPECT_EQ(back.drift.settings.max_step_deg, 0.25f);
+  EXPECT_EQ(back.drift.settings.correct_every, 10);
+  EXPECT_EQ(back.model.recent, s.model.recent);
+}
+
+TEST(PanelSettings, BadLinesAreSkippedAndChangeNothing) {
+  PanelState s;
+  PanelState before = s;
+  for (const char* line : {"convention=XXY", "method=9", "method=1.5", "from=nan,0,0,0", "to=0,0,0,0",
+                           "compare=-1", "drift_steps=0", "drift_max_step_deg=500", "no_equals_sign",
+                           "unknown=1", "recent="}) {
+    EXPECT_FALSE(read_panel_setting_line(s, line)) << line;
+  }
+  EXPECT_EQ(s.convention_index, before.convention_index);
+  EXPECT_EQ(s.interpolation.method, before.interpolation.method);
+  EXPECT_EQ(s.interpolation.setup.from, before.interpolation.setup.from);
+  EXPECT_EQ(s.interpolation.setup.to, before.interpolation.setup.to);
+  EXPECT_EQ(s.drift.settings.steps, before.drift.settings.steps);
+  EXPECT_TRUE(s.model.recent.empty());
+}
+
+TEST(RecentFiles, NewestFirstNoDuplicatesCapped) {
+  std::vector<std::string> r;
+  add_recent_file(r, "a");
+  add_recent_file(r, "b");
+  add_recent_file(r, "a");
+  EXPECT_EQ(r, (std::vector<std::string>{"a", "b"}));
+  add_recent_file(r, "");
+  EXPECT_EQ(r.size(), 2u);
+  for (int i = 0; i < 20; ++i) add_recent_file(r, std::to_string(i), 5);
+  EXPECT_EQ(r.size(), 5u);
+  EXPECT_EQ(r.front(), "19");
+}
+
+}  // namespace
+}  // namespace qv

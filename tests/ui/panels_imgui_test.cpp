@@ -1,0 +1,147 @@
+// ImGui frames without a renderer: every panel draws (open and collapsed, in every comparison mode, at
+// gimbal lock) without ImGui's assertions, idle panels change nothing, the docked layout keeps the
+// middle of the window clear, and the panel choices pass through ImGui's own ini reader and writer.
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include "ui/panel_settings_ini.h"
+#include "ui/panels.h"
+
+namespace qv {
+namespace {
+
+class PanelsFrame : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(1280.0f, 800.0f);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // builds the atlas; NewFrame asserts without it
+    context_.viewer = &viewer_settings_;
+    context_.model.path = "model.glb";
+    context_.model.radius = 2.0f;
+    context_.model.triangle_count = 12;
+    context_.model.warnings = {"a warning"};
+    context_.dt_s = 1.0f / 60.0f;
+  }
+  void TearDown() override { ImGui::DestroyContext(); }
+
+  PanelOutput frame() {
+    ImGui::NewFrame();
+    PanelOutput out;
+    draw_panels(context_, state_, out);
+    ImGui::Render();
+    return out;
+  }
+  void open_all() {
+    for (const char* title : kPanelTitles) ImGui::SetWindowCollapsed(title, false);
+  }
+
+  ViewerSettings viewer_settings_;
+  PanelContext context_;
+  PanelState state_;
+};
+
+TEST_F(PanelsFrame, DefaultLayoutOpensTrackballAndOrientationAndKeepsTheCentreClear) {
+  for (int i = 0; i < 3; ++i) frame();
+  ImGuiContext* ctx = ImGui::GetCurrentContext();
+  (void)ctx;
+  int open = 0;
+  for (const char* title : kPanelTitles) {
+    ImGui::NewFrame();
+    PanelOutput out;
+    draw_panels(context_, state_, out);
+    ImGui::Begin(title);  // appends to the existing window: its position and state
+    ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    bool collapsed = ImGui::IsWindowCollapsed();
+    ImGui::End();
+    ImGui::Render();
+    bool should_be_open = std::strcmp(title, "Trackball") == 0 || std::strcmp(title, "Orientation") == 0;
+    EXPECT_EQ(!collapsed, should_be_open) << title;
+    open += !collapsed;
+    // At an edge, and clear of the middle third of the width, where the model is.
+    EXPECT_TRUE(pos.x <= 10.0f || pos.x + size.x >= 1270.0f) << title << " at x " << pos.x;
+    EXPECT_TRUE(pos.x + size.x < 1280.0f / 3.0f || pos.x > 2.0f * 1280.0f / 3.0f) << title;
+    EXPECT_LE(pos.y + size.y, 800.0f) << title;
+  }
+  EXPECT_EQ(open, 2);
+}
+
+TEST_F(PanelsFrame, IdlePanelsChangeNothing) {
+  open_all();
+  for (int i = 0; i < 4; ++i) {
+    PanelOutput out = frame();
+    if (i == 0) open_all();
+    EXPECT_FALSE(out.orientation.has_value()) << "frame " << i;
+    EXPECT_FALSE(out.trackball_changed);
+    EXPECT_FALSE(out.open_path.has_value());
+    EXPECT_FALSE(out.undo || out.redo || out.reset || out.snap || out.reload);
+    EXPECT_FALSE(out.animating);
+  }
+}
+
+TEST_F(PanelsFrame, EveryPanelDrawsOpenInEveryMode) {
+  frame();
+  open_all();
+  for (int compare = 0; compare < 3; ++compare) {
+    state_.interpolation.compare = static_cast<CompareMode>(compare);
+    for (int method = 0; method < kInterpolationMethodCount; ++method) {
+      state_.interpolation.method = static_cast<InterpolationMethod>(method);
+      PanelOutput out = frame();
+      if (compare == 0) {
+        EXPECT_TRUE(out.ghosts.empty());
+        EXPECT_FALSE(out.hide_model);
+      } else {
+        // Side by side: one copy per method; strips: strip_samples per method.
+        std::size_t per = compare == 1 ? 1u : static_cast<std::size_t>(state_.interpolation.strip_samples);
+        EXPECT_EQ(out.ghosts.size(), per * kInterpolationMethodCount);
+        EXPECT_TRUE(out.hide_model);
+        // Every copy (radius scale * r) stays inside the square of side 2r the camera frames, r = 2.
+        for (const GhostCopy& g : out.ghosts) {
+          EXPECT_LE(std::abs(g.offset.x) + g.scale * 2.0f, 2.0f * 1.001f);
+          EXPECT_LE(std::abs(g.offset.y) + g.scale * 2.0f, 2.0f * 1.001f);
+        }
+      }
+    }
+  }
+  // Gimbal lock on: the rings are drawn and the panels still draw.
+  state_.gimbal.show_rings = true;
+  context_.orientation = glm::angleAxis(1.5707963f, glm::vec3(0, 1, 0));  // XYZ pitch 90
+  PanelOutput out = frame();
+  EXPECT_FALSE(out.lines.empty());
+  // Playing animates and drives the orientation.
+  play(state_.interpolation.player);
+  state_.interpolation.compare = CompareMode::off;
+  out = frame();
+  EXPECT_TRUE(out.animating);
+  EXPECT_TRUE(out.orientation.has_value());
+  // A drag takes over from playback.
+  context_.trackball_status.dragging = true;
+  out = frame();
+  EXPECT_FALSE(state_.interpolation.player.playing);
+}
+
+TEST_F(PanelsFrame, PanelChoicesGoThroughImGuisIniReaderAndWriter) {
+  register_panel_settings_handler(&state_);
+  register_panel_settings_handler(&state_);  // once only
+  const char* ini = "[quatview][Panels]\nconvention=zxz\ncompare=1\nrecent=/m.glb\n\n";
+  ImGui::LoadIniSettingsFromMemory(ini);
+  EXPECT_EQ(all_euler_conventions()[state_.convention_index].name(), "zxz");
+  EXPECT_EQ(state_.interpolation.compare, CompareMode::side_by_side);
+  ASSERT_EQ(state_.model.recent.size(), 1u);
+  std::string saved = ImGui::SaveIniSettingsToMemory();
+  EXPECT_NE(saved.find("[quatview][Panels]"), std::string::npos);
+  EXPECT_NE(saved.find("convention=zxz"), std::string::npos);
+  EXPECT_EQ(saved.find("[quatview][Panels]"), saved.rfind("[quatview][Panels]"));
+}
+
+}  // namespace
+}  // namespace qv
