@@ -4,18 +4,20 @@
 // Also: with no display at all the window fails cleanly, naming `quatview render`.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "image/png_io.h"
+#include "support/golden_image.h"
 
 namespace qv {
 namespace {
 
 std::string output_path(const std::string& name) {
-  const char* dir = std::getenv("QUATVIEW_TEST_OUTPUT");
-  return std::string(dir ? dir : ".") + "/" + name;
+  std::filesystem::create_directories(test_output_dir());
+  return test_output_dir() + "/" + name;
 }
 
 struct RedBlob {
