@@ -1,6 +1,8 @@
 #include "app/headless_frame.h"
 
 #include <cstring>
+#include <future>
+#include <memory>
 
 #include "app/event_script.h"
 #include "app/imgui_layer.h"
@@ -15,59 +17,70 @@ namespace qv {
 
 HeadlessResult render_headless(const std::string& model_path, const HeadlessOptions& options) {
   HeadlessResult result;
-  LoadResult loaded = load_model(model_path);
+  // The model loads on a second thread while this one opens OSMesa (dlopen of Mesa and LLVM, ~0.1 s),
+  // makes the context and compiles the shaders: for a 1M-triangle model the two take about as long.
+  // Errors are still reported in the order a sequential run gives: model, script, then OpenGL.
+  std::future<LoadResult> loading = std::async(std::launch::async, [&model_path] { return load_model(model_path); });
+
+  std::optional<EventScript> script;
+  std::string script_error;
+  glm::ivec2 size = options.size;
+  if (!options.script_path.empty()) {
+    EventScriptParseResult parsed = read_event_script_file(options.script_path);
+    if (parsed.script) {
+      script = std::move(parsed.script);
+      // The script's window is the picture, unless --size says otherwise.
+      if (!options.size_given)
+        for (const ScriptEvent& e : script->events)
+          if (e.type == ScriptEventType::size) {
+            size = e.size;
+            break;
+          }
+    } else {
+      script_error = parsed.error;
+    }
+  }
+  std::string error;
+  std::unique_ptr<OsmesaContext> context;
+  std::optional<Viewer> viewer;
+  if (script_error.empty()) {
+    context = OsmesaContext::create(size.x, size.y, &error);
+    if (context) {
+      result.renderer = gl_renderer_string();
+      viewer.emplace();
+      if (!viewer->init_gl(&error)) viewer.reset();
+    }
+  }
+
+  LoadResult loaded = loading.get();
   if (!loaded.mesh) {
     result.error = loaded.error;
     result.exit_code = 2;
     return result;
   }
   result.warnings = loaded.warnings;
-
-  std::optional<EventScript> script;
-  glm::ivec2 size = options.size;
-  if (!options.script_path.empty()) {
-    EventScriptParseResult parsed = read_event_script_file(options.script_path);
-    if (!parsed.script) {
-      result.error = parsed.error;
-      result.exit_code = 2;
-      return result;
-    }
-    script = std::move(parsed.script);
-    // The script's window is the picture, unless --size says otherwise.
-    if (!options.size_given)
-      for (const ScriptEvent& e : script->events)
-        if (e.type == ScriptEventType::size) {
-          size = e.size;
-          break;
-        }
+  if (!script_error.empty()) {
+    result.error = script_error;
+    result.exit_code = 2;
+    return result;
   }
-  std::string error;
-  auto context = OsmesaContext::create(size.x, size.y, &error);
-  if (!context) {
+  if (!context || !viewer) {
     result.error = error;
     result.exit_code = 1;
     return result;
   }
-  result.renderer = gl_renderer_string();
-
-  Viewer viewer;
-  if (!viewer.init_gl(&error)) {
-    result.error = error;
-    result.exit_code = 1;
-    return result;
-  }
-  viewer.set_model(std::move(*loaded.mesh), model_path, loaded.warnings, loaded.summary);
-  viewer.settings().show_overlay = options.overlay;
-  viewer.settings().show_panels = options.ui;
-  viewer.camera_state().zoom = options.zoom;
-  if (options.orientation) viewer.trackball().set_orientation(glm::quat(*options.orientation));
+  viewer->set_model(std::move(*loaded.mesh), model_path, loaded.warnings, loaded.summary);
+  viewer->settings().show_overlay = options.overlay;
+  viewer->settings().show_panels = options.ui;
+  viewer->camera_state().zoom = options.zoom;
+  if (options.orientation) viewer->trackball().set_orientation(glm::quat(*options.orientation));
   double t_s = 0.0;
   if (script) {
-    viewer.fit_trackball(size, false);
-    t_s = apply_event_script(*script, viewer.trackball());
+    viewer->fit_trackball(size, false);
+    t_s = apply_event_script(*script, viewer->trackball());
   }
   if (!options.state_out_path.empty() &&
-      !write_trackball_state_file(options.state_out_path, viewer.trackball(), t_s, &error)) {
+      !write_trackball_state_file(options.state_out_path, viewer->trackball(), t_s, &error)) {
     result.error = error;
     result.exit_code = 2;
     return result;
@@ -83,20 +96,26 @@ HeadlessResult render_headless(const std::string& model_path, const HeadlessOpti
   // last, so the picture is the settled layout.
   const int frames = options.ui ? 3 : 1;
   for (int i = 0; i < frames; ++i) {
-    viewer.frame(t_s, size, size);
+    viewer->frame(t_s, size, size);
     if (options.ui) {
       ui.begin_frame(size, glm::vec2(1.0f), 1.0f / 60.0f);
-      draw_viewer_panels(viewer, 0.0f);
+      draw_viewer_panels(*viewer, 0.0f);
       ui.end_frame_and_draw();
     }
   }
   glFinish();
 
-  result.image = make_image(size.x, size.y);
-  std::memcpy(result.image.rgba.data(), context->pixels(), result.image.rgba.size());
-  flip_rows(result.image);  // GL rows run bottom to top
+  // One pass: copy OSMesa's rows (bottom to top, GL's order) into the image top row first, instead of a
+  // filled image, a memcpy and flip_rows, three passes over 4 MB at 1024x1024.
+  const std::size_t row_bytes = static_cast<std::size_t>(size.x) * 4;
+  result.image.width = size.x;
+  result.image.height = size.y;
+  result.image.rgba.resize(row_bytes * static_cast<std::size_t>(size.y));
+  for (int y = 0; y < size.y; ++y)
+    std::memcpy(result.image.rgba.data() + row_bytes * static_cast<std::size_t>(y),
+                context->pixels() + row_bytes * static_cast<std::size_t>(size.y - 1 - y), row_bytes);
   ui.shutdown();
-  viewer.shutdown_gl();
+  viewer->shutdown_gl();
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include "app/viewer.h"
 #include "image/png_io.h"
 #include "math/rotation_spec.h"
+#include "platform/huge_page_restart.h"
 
 namespace qv {
 namespace {
@@ -106,6 +107,11 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   }
   if (a.model.empty()) return usage_error(err, "missing MODEL");
   if (a.output.empty()) return usage_error(err, "missing -o OUT.png");
+
+  // Arguments are valid and a render is about to allocate: restart once with huge pages (see the header).
+  std::vector<std::string> command_args{"render"};
+  command_args.insert(command_args.end(), args.begin(), args.end());
+  restart_with_huge_pages(command_args);
 
   HeadlessOptions options;
   options.size = a.size;

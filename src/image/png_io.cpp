@@ -47,6 +47,19 @@ void write_to_file(void* context, void* data, int size) {
     sink->ok = false;
 }
 
+// stb's defaults (level 8, and all five row filters tried on every row to pick one) cost ~100 ms for a
+// 1024x1024 screenshot here. Filter 0 ("none") with level 5 (stb raises anything lower to 5) halves
+// that, and screenshots, mostly flat background, come out within ~5 % of the default's size (measured
+// on the bundled model and a 1M-triangle sphere at 1024x1024). The settings are stb globals: set once.
+void use_fast_png_settings() {
+  static const bool once = [] {
+    stbi_write_force_png_filter = 0;
+    stbi_write_png_compression_level = 5;
+    return true;
+  }();
+  (void)once;
+}
+
 }  // namespace
 
 bool write_png(const std::string& path, const Image& image, std::string* error) {
@@ -69,6 +82,7 @@ bool write_png(const std::string& path, const Image& image, std::string* error) 
     set_error(error, "cannot write PNG " + quoted(path) + ": " + std::strerror(errno));
     return false;
   }
+  use_fast_png_settings();
   const int encoded = stbi_write_png_to_func(write_to_file, &sink, image.width, image.height, 4, image.rgba.data(),
                                              image.width * 4);
   const bool closed = std::fclose(sink.file) == 0;

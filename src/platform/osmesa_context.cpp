@@ -81,12 +81,15 @@ bool OsmesaContext::resize(int width, int height, std::string* error) {
              std::to_string(height);
     return false;
   }
-  buffer_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
-  if (!library().make_current(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width,
+  // The context keeps drawing into the old buffer until MakeCurrent succeeds, so swap only then.
+  std::unique_ptr<std::uint8_t[]> buffer(
+      new std::uint8_t[static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4]);
+  if (!library().make_current(static_cast<OSMesaContext>(context_), buffer.get(), GL_UNSIGNED_BYTE, width,
                               height)) {
     *error = "OSMesaMakeCurrent failed for " + std::to_string(width) + "x" + std::to_string(height);
     return false;
   }
+  buffer_ = std::move(buffer);
   width_ = width;
   height_ = height;
   return true;

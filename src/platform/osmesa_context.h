@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <vector>
 
 namespace qv {
 
@@ -23,14 +22,15 @@ class OsmesaContext {
   int width() const { return width_; }
   int height() const { return height_; }
   // The colour buffer, RGBA8, rows bottom to top (GL's order). Valid after glFinish().
-  const std::uint8_t* pixels() const { return buffer_.data(); }
+  const std::uint8_t* pixels() const { return buffer_.get(); }
 
  private:
   OsmesaContext() = default;
   void* context_ = nullptr;
   int width_ = 0;
   int height_ = 0;
-  std::vector<std::uint8_t> buffer_;
+  // Not zero-filled: OSMesa writes every byte at the first flush, and a 4 MB memset is pure cost.
+  std::unique_ptr<std::uint8_t[]> buffer_;
 };
 
 }  // namespace qv
