@@ -40,6 +40,20 @@ void triangulate(int mode, const std::vector<std::uint32_t>& elements, std::uint
   }
 }
 
+bool same_layout(const AccessorLayout& a, const AccessorLayout& b) {
+  return a.base == b.base && a.count == b.count && a.stride == b.stride && a.component_type == b.component_type &&
+         a.components == b.components && a.normalized == b.normalized && a.sparse_count == b.sparse_count &&
+         a.sparse_indices == b.sparse_indices && a.sparse_values == b.sparse_values;
+}
+
+// Primitives of one mesh often share their vertex accessors and differ only in indices and material
+// (one primitive per material). Their vertices are read once per instance; only generated normals, which
+// depend on each primitive's own triangles, force a private copy.
+bool shares_vertices(const PrimitivePlan& a, const PrimitivePlan& b) {
+  return a.normal.count > 0 && b.normal.count > 0 && same_layout(a.position, b.position) &&
+         same_layout(a.normal, b.normal) && same_layout(a.color, b.color) && same_layout(a.texcoord, b.texcoord);
+}
+
 }  // namespace
 
 bool extract_geometry(const tinygltf::Model& model, const ModelPlan& plan, const LoadOptions& options,
@@ -53,6 +67,7 @@ bool extract_geometry(const tinygltf::Model& model, const ModelPlan& plan, const
   mesh->indices.reserve(plan.total_indices);
   *drawn_primitives = 0;
   std::vector<std::uint32_t> elements;  // strips and fans only
+  std::vector<std::pair<const PrimitivePlan*, size_t>> read_vertices;  // this instance's, and where they start
 
   for (const MeshInstance& instance : plan.instances) {
     const glm::mat4& world = instance.world;
@@ -63,6 +78,7 @@ bool extract_geometry(const tinygltf::Model& model, const ModelPlan& plan, const
     // A singular node (scale 0) has no inverse; its normals keep the linear part's direction.
     if (!std::isfinite(determinant) || determinant == 0.0f) normal_matrix = linear;
     const bool flip = determinant < 0.0f;
+    read_vertices.clear();
 
     for (const PrimitivePlan& primitive : plan.meshes[size_t(instance.mesh)]) {
       if (primitive.triangle_count == 0) continue;
@@ -71,34 +87,46 @@ bool extract_geometry(const tinygltf::Model& model, const ModelPlan& plan, const
         return false;
       }
       const std::string where = primitive.where + " (node " + std::to_string(instance.node) + ")";
-      const size_t base = mesh->positions.size();
+      size_t base = mesh->positions.size();
       const size_t n = size_t(primitive.vertex_count);
-
-      // --- vertices, straight into the output ---
-      mesh->positions.resize(base + n);
-      glm::vec3* positions = mesh->positions.data() + base;
-      read_floats(primitive.position, 3, 0.0f, &positions[0].x);
-      for (size_t i = 0; i < n; ++i) {
-        if (!identity) positions[i] = glm::vec3(world * glm::vec4(positions[i], 1.0f));
-        if (!std::isfinite(positions[i].x) || !std::isfinite(positions[i].y) || !std::isfinite(positions[i].z)) {
-          *error = where + ".attributes.POSITION: element " + str(i) + " is not finite";
-          return false;
-        }
-      }
-      mesh->normals.resize(base + n);
-      glm::vec3* normals = mesh->normals.data() + base;
       const bool has_normals = primitive.normal.count > 0;
-      if (has_normals) {
-        read_floats(primitive.normal, 3, 0.0f, &normals[0].x);
-        for (size_t i = 0; i < n; ++i) normals[i] = safe_normalize(identity ? normals[i] : normal_matrix * normals[i]);
-      }
-      if (plan.any_color) {
-        mesh->colors.resize(base + n, glm::vec4(1.0f));
-        if (primitive.color.count) read_floats(primitive.color, 4, 1.0f, &mesh->colors[base].x);
-      }
-      if (plan.any_texcoord) {
-        mesh->texcoords.resize(base + n, glm::vec2(0.0f));
-        if (primitive.texcoord.count) read_floats(primitive.texcoord, 2, 0.0f, &mesh->texcoords[base].x);
+      bool reused = false;
+      for (const auto& [earlier, earlier_base] : read_vertices)
+        if (shares_vertices(*earlier, primitive)) {
+          base = earlier_base;
+          reused = true;
+          break;
+        }
+      if (!reused) read_vertices.emplace_back(&primitive, base);
+      glm::vec3* positions = nullptr;
+      glm::vec3* normals = nullptr;
+
+      // --- vertices, straight into the output (once per shared set) ---
+      if (!reused) {
+        mesh->positions.resize(base + n);
+        positions = mesh->positions.data() + base;
+        read_floats(primitive.position, 3, 0.0f, &positions[0].x);
+        for (size_t i = 0; i < n; ++i) {
+          if (!identity) positions[i] = glm::vec3(world * glm::vec4(positions[i], 1.0f));
+          if (!std::isfinite(positions[i].x) || !std::isfinite(positions[i].y) || !std::isfinite(positions[i].z)) {
+            *error = where + ".attributes.POSITION: element " + str(i) + " is not finite";
+            return false;
+          }
+        }
+        mesh->normals.resize(base + n);
+        normals = mesh->normals.data() + base;
+        if (has_normals) {
+          read_floats(primitive.normal, 3, 0.0f, &normals[0].x);
+          for (size_t i = 0; i < n; ++i) normals[i] = safe_normalize(identity ? normals[i] : normal_matrix * normals[i]);
+        }
+        if (plan.any_color) {
+          mesh->colors.resize(base + n, glm::vec4(1.0f));
+          if (primitive.color.count) read_floats(primitive.color, 4, 1.0f, &mesh->colors[base].x);
+        }
+        if (plan.any_texcoord) {
+          mesh->texcoords.resize(base + n, glm::vec2(0.0f));
+          if (primitive.texcoord.count) read_floats(primitive.texcoord, 2, 0.0f, &mesh->texcoords[base].x);
+        }
       }
 
       // --- indices (relative to base until the end) ---
