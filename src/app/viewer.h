@@ -22,6 +22,7 @@
 #include "render/line_renderer.h"
 #include "render/mesh_renderer.h"
 #include "trackball/trackball.h"
+#include "ui/panel_context.h"
 #include "ui/panel_state.h"
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
@@ -98,6 +99,9 @@ class Viewer {
   glm::quat axis_demo_rotation() const;
   // The panels' own state (typed text, interpolation keys, drift run); imgui.ini keeps part of it.
   PanelState& panel_state() { return panel_state_; }
+  // The panels' input and output, kept from frame to frame so a steady frame allocates nothing.
+  PanelContext& panel_context() { return panel_context_; }
+  PanelOutput& panel_output() { return panel_output_; }
 
   // --- Picking ---
   // Double-click sets the rotation centre to the picked surface point; with axis_demo.pick_point armed, a
@@ -133,6 +137,8 @@ class Viewer {
   float frame_ms_ = 0.0f;
   bool animation_requested_ = false;
   PanelState panel_state_;
+  PanelContext panel_context_;
+  PanelOutput panel_output_;
 
   // Picking: a pending request, resolved in frame()
   bool pick_pending_ = false;

@@ -55,8 +55,8 @@ void draw_status(Viewer& viewer) {
 
 // --- The panels: the viewer's state in, the panels' requests carried out ---
 
-PanelContext panel_context(Viewer& viewer, float dt_s) {
-  PanelContext c;
+// Refills `c` in place: assigning into the same strings and vectors reuses their storage.
+void fill_panel_context(Viewer& viewer, float dt_s, PanelContext& c) {
   const Trackball& tb = viewer.trackball();
   c.orientation = tb.orientation();
   c.trackball = tb.settings();
@@ -76,7 +76,10 @@ PanelContext panel_context(Viewer& viewer, float dt_s) {
   ModelInfo& m = c.model;
   const ModelSummary& summary = viewer.model_summary();
   const Bounds& bounds = viewer.model_bounds();
-  m.path = viewer.has_model() ? viewer.model_path() : std::string();
+  if (viewer.has_model())
+    m.path = viewer.model_path();
+  else
+    m.path.clear();
   m.container = summary.container;
   m.vertex_count = summary.vertex_count;
   m.triangle_count = summary.triangle_count;
@@ -95,7 +98,6 @@ PanelContext panel_context(Viewer& viewer, float dt_s) {
   c.pivot = viewer.pivot();
   c.dt_s = dt_s;
   c.frame_ms = viewer.frame_ms();
-  return c;
 }
 
 void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput& out) {
@@ -121,7 +123,7 @@ void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput
   state.last_lines = out.lines;
   state.last_ghosts = out.ghosts;
   state.last_hide_model = out.hide_model;
-  viewer.ghosts() = std::move(out.ghosts);
+  viewer.ghosts().swap(out.ghosts);  // swap, not move: both buffers stay allocated for the next frames
   viewer.set_hide_model(out.hide_model);
   if (out.animating) viewer.request_animation_frame();
   if (out.orientation || out.trackball_changed || scene_changed) viewer.mark_dirty();
@@ -137,8 +139,10 @@ void draw_viewer_panels(Viewer& viewer, float dt_s) {
     viewer.set_hide_model(false);
     return;
   }
-  PanelContext context = panel_context(viewer, dt_s);
-  PanelOutput out;
+  PanelContext& context = viewer.panel_context();
+  fill_panel_context(viewer, dt_s, context);
+  PanelOutput& out = viewer.panel_output();
+  out.clear();
   draw_panels(context, viewer.panel_state(), out);
   apply_panel_output(viewer, context, out);
   draw_status(viewer);

@@ -73,6 +73,16 @@ struct PanelOutput {
   std::vector<GhostCopy> ghosts;
   bool hide_model = false;               // the ghosts replace the model (comparison strips)
   bool animating = false;                // a panel animates: the host must draw the next frame too
+
+  // Back to "no requests", keeping the vectors' storage: the host reuses one PanelOutput every frame.
+  void clear() {
+    orientation.reset();
+    trackball_changed = undo = redo = reset = snap = reload = hide_model = animating = false;
+    open_path.reset();
+    status.clear();
+    lines.clear();
+    ghosts.clear();
+  }
 };
 
 }  // namespace qv
