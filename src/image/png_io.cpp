@@ -1,10 +1,19 @@
-// png_io.cpp: PNG encode/decode through stb. Debian's libstb.so already contains the stb_image and
-// stb_image_write implementations (nm shows stbi_load_from_memory and stbi_write_png_to_func as T), so
-// this file includes the headers only; defining STB_*_IMPLEMENTATION here would duplicate the symbols.
+// png_io.cpp: PNG decode through stb; encode through zlib when the build found it (QUATVIEW_HAVE_ZLIB),
+// through stb otherwise. Debian's libstb.so already contains the stb_image and stb_image_write
+// implementations (nm shows stbi_load_from_memory and stbi_write_png_to_func as T), so this file includes
+// the headers only; defining STB_*_IMPLEMENTATION here would duplicate the symbols.
+//
+// Why zlib for writing: a 1024x1024 screenshot took stb ~100 ms at its defaults (level 8, five row
+// filters tried on every row), ~45 ms at filter 0 and level 5; zlib at level 2 with filter 0 takes
+// ~10 ms and gives smaller files (bundled model 32 KB against stb's 50 KB, a 1M-triangle sphere 230 KB
+// against 251 KB; measured here on Mesa's 1024x1024 pictures).
 #include "image/png_io.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
+#if QUATVIEW_HAVE_ZLIB
+#include <zlib.h>
+#endif
 
 #include <cerrno>
 #include <cstdio>
@@ -47,17 +56,86 @@ void write_to_file(void* context, void* data, int size) {
     sink->ok = false;
 }
 
-// stb's defaults (level 8, and all five row filters tried on every row to pick one) cost ~100 ms for a
-// 1024x1024 screenshot here. Filter 0 ("none") with level 5 (stb raises anything lower to 5) halves
-// that, and screenshots, mostly flat background, come out within ~5 % of the default's size (measured
-// on the bundled model and a 1M-triangle sphere at 1024x1024). The settings are stb globals: set once.
-void use_fast_png_settings() {
+#if QUATVIEW_HAVE_ZLIB
+void put_u32_be(std::vector<unsigned char>& out, std::uint32_t v) {
+  const unsigned char b[4] = {static_cast<unsigned char>(v >> 24), static_cast<unsigned char>(v >> 16),
+                              static_cast<unsigned char>(v >> 8), static_cast<unsigned char>(v)};
+  out.insert(out.end(), b, b + 4);
+}
+
+// Appends the chunk's length, type, data and CRC (of type and data, as the PNG specification says).
+void put_chunk(std::vector<unsigned char>& out, const char type[4], const unsigned char* data, std::size_t size) {
+  put_u32_be(out, static_cast<std::uint32_t>(size));
+  const std::size_t start = out.size();
+  out.insert(out.end(), type, type + 4);
+  if (size) out.insert(out.end(), data, data + size);
+  put_u32_be(out, static_cast<std::uint32_t>(
+                      crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start))));
+}
+
+// The whole PNG file: 8-bit RGBA, no interlace, every row with filter 0 (none), one IDAT chunk. Rows are
+// fed to deflate straight from the image, so nothing is copied. False when zlib fails (out of memory).
+bool encode_png_zlib(const Image& image, std::vector<unsigned char>* png) {
+  const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 4;
+  z_stream z{};
+  if (deflateInit(&z, 2) != Z_OK) return false;  // level 2: see the file comment
+  std::vector<unsigned char> idat(deflateBound(&z, static_cast<uLong>((row_bytes + 1) * image.height)));
+  z.next_out = idat.data();
+  z.avail_out = static_cast<uInt>(idat.size());
+  unsigned char filter_none = 0;
+  bool ok = true;
+  for (int y = 0; y < image.height && ok; ++y) {
+    z.next_in = &filter_none;
+    z.avail_in = 1;
+    ok = deflate(&z, Z_NO_FLUSH) == Z_OK;
+    // deflate reads but never writes its input; zlib's API lacks the const.
+    z.next_in = const_cast<unsigned char*>(image.rgba.data() + row_bytes * static_cast<std::size_t>(y));
+    z.avail_in = static_cast<uInt>(row_bytes);
+    ok = ok && deflate(&z, Z_NO_FLUSH) == Z_OK;
+  }
+  ok = ok && deflate(&z, Z_FINISH) == Z_STREAM_END;
+  const std::size_t idat_size = z.total_out;
+  deflateEnd(&z);
+  if (!ok) return false;
+
+  unsigned char header[13] = {};
+  const std::uint32_t w = static_cast<std::uint32_t>(image.width), h = static_cast<std::uint32_t>(image.height);
+  for (int i = 0; i < 4; ++i) {
+    header[i] = static_cast<unsigned char>(w >> (24 - 8 * i));
+    header[4 + i] = static_cast<unsigned char>(h >> (24 - 8 * i));
+  }
+  header[8] = 8;  // bits per channel
+  header[9] = 6;  // colour type: RGBA
+  png->clear();
+  png->reserve(sizeof(png_signature) + 25 + idat_size + 12 + sizeof(png_iend_chunk));
+  png->insert(png->end(), png_signature, png_signature + sizeof(png_signature));
+  put_chunk(*png, "IHDR", header, sizeof(header));
+  put_chunk(*png, "IDAT", idat.data(), idat_size);
+  png->insert(png->end(), png_iend_chunk, png_iend_chunk + sizeof(png_iend_chunk));
+  return true;
+}
+#endif
+
+// Encodes `image` and hands the bytes to sink.
+bool encode_png(const Image& image, FileSink* sink) {
+#if QUATVIEW_HAVE_ZLIB
+  std::vector<unsigned char> png;
+  if (!encode_png_zlib(image, &png)) return false;
+  // At most 16384 x 16384 x 4 bytes plus deflate's small overhead: well within int.
+  write_to_file(sink, png.data(), static_cast<int>(png.size()));
+  return true;
+#else
+  // stb's defaults (level 8, five row filters tried per row) cost ~100 ms at 1024x1024; filter 0 with
+  // level 5 (stb raises anything lower to 5) halves that, files within ~5 %. They are stb globals.
   static const bool once = [] {
     stbi_write_force_png_filter = 0;
     stbi_write_png_compression_level = 5;
     return true;
   }();
   (void)once;
+  return stbi_write_png_to_func(write_to_file, sink, image.width, image.height, 4, image.rgba.data(),
+                                image.width * 4) != 0;
+#endif
 }
 
 }  // namespace
@@ -82,9 +160,7 @@ bool write_png(const std::string& path, const Image& image, std::string* error) 
     set_error(error, "cannot write PNG " + quoted(path) + ": " + std::strerror(errno));
     return false;
   }
-  use_fast_png_settings();
-  const int encoded = stbi_write_png_to_func(write_to_file, &sink, image.width, image.height, 4, image.rgba.data(),
-                                             image.width * 4);
+  const bool encoded = encode_png(image, &sink);
   const bool closed = std::fclose(sink.file) == 0;
   if (!encoded || !sink.ok || !closed) {
     fs::remove(path, ec);  // a half-written PNG would later read as "truncated"; leave nothing instead
