@@ -12,15 +12,15 @@ namespace {
 
 constexpr double kRadToDeg = 57.295779513082320876798;
 
-std::string join(const double* values, int count, int digits = 6) {
-  std::string out;
+// Writes into `out`, reusing its storage: the panel reformats its fields every frame of a drag.
+void join(const double* values, int count, std::string& out, int digits = 6) {
+  out.clear();
   char buf[40];
   for (int i = 0; i < count; ++i) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, std::abs(values[i]) < 5e-9 ? 0.0 : values[i]);  // no "-0", no 1e-17
     if (i) out += ", ";
     out += buf;
   }
-  return out;
 }
 
 // The spec parser names itself ("bad rotation \"quat:...\": why"); the panel's field already says which
@@ -62,39 +62,45 @@ OrientationInput parse_orientation_input(OrientationField field, std::string_vie
   return out;
 }
 
-std::string format_orientation_field(OrientationField field, const glm::dquat& q_in,
-                                     const EulerConvention& convention) {
+void format_orientation_field(OrientationField field, const glm::dquat& q_in, const EulerConvention& convention,
+                              std::string& out) {
   glm::dquat q = canonical(normalize_or_identity(q_in));
   switch (field) {
     case OrientationField::quaternion: {
       double v[4] = {q.w, q.x, q.y, q.z};
-      return join(v, 4);
+      return join(v, 4, out);
     }
     case OrientationField::axis_angle: {
       AxisAngle aa = quat_to_axis_angle(q);
       double v[4] = {aa.axis.x, aa.axis.y, aa.axis.z, aa.angle_rad * kRadToDeg};
-      return join(v, 4);
+      return join(v, 4, out);
     }
     case OrientationField::rotation_vector: {
       glm::dvec3 r = quat_to_rotvec(q);
       double v[3] = {r.x, r.y, r.z};
-      return join(v, 3);
+      return join(v, 3, out);
     }
     case OrientationField::matrix: {
       glm::dmat3 m = quat_to_matrix(q);
       double v[9];
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) v[3 * r + c] = m[c][r];  // GLM is column-major: m[c][r]
-      return join(v, 9, 8);  // the spec accepts a matrix 1e-6 from orthogonal: 6 digits are not enough
+      return join(v, 9, out, 8);  // the spec accepts a matrix 1e-6 from orthogonal: 6 digits are not enough
     }
     case OrientationField::euler: {
       EulerAngles e = quat_to_euler(q, convention);
       double v[3] = {e.angles_rad.x * kRadToDeg, e.angles_rad.y * kRadToDeg, e.angles_rad.z * kRadToDeg};
-      return join(v, 3);
+      return join(v, 3, out);
     }
-    case OrientationField::spec: return orientation_spec(q);
+    case OrientationField::spec: out = orientation_spec(q); return;
   }
-  return {};
+  out.clear();
+}
+
+std::string format_orientation_field(OrientationField field, const glm::dquat& q, const EulerConvention& convention) {
+  std::string out;
+  format_orientation_field(field, q, convention, out);
+  return out;
 }
 
 std::string orientation_spec(const glm::dquat& q) { return format_quat_spec(canonical(normalize_or_identity(q))); }

@@ -36,6 +36,9 @@ OrientationInput parse_orientation_input(OrientationField field, std::string_vie
 // parse_orientation_input of it gives q back within 3e-5 rad. The spec field is exact (%.17g).
 std::string format_orientation_field(OrientationField field, const glm::dquat& q,
                                      const EulerConvention& convention);
+// The same into `out`, reusing its storage (the panel's per-frame path).
+void format_orientation_field(OrientationField field, const glm::dquat& q, const EulerConvention& convention,
+                              std::string& out);
 
 // The SPEC `quatview rotation` takes for q: "quat:w,x,y,z" of canonical(q) with %.17g.
 std::string orientation_spec(const glm::dquat& q);

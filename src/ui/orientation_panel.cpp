@@ -67,7 +67,10 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
     }
     if (refused) ImGui::PopStyleColor();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.hint);
-    if (ImGui::IsItemActivated()) s.keep_text[i] = false;
+    if (ImGui::IsItemActivated()) {
+      s.keep_text[i] = false;
+      s.shown_convention[i].clear();  // once the user leaves the field, it shows the live value again
+    }
     if (entered) {
       // The matrix is shown on three lines; line breaks separate rows like commas.
       std::string text(buf.data());
@@ -83,19 +86,27 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
         s.keep_text[i] = true;
       }
     }
-    if (!ImGui::IsItemActive() && !s.keep_text[i]) {
-      // In step with the live orientation whenever the user is not typing here.
+    bool stale = s.shown[i] != glm::dquat(q) || s.shown_convention[i] != convention.name() || buf[0] == '\0';
+    if (!ImGui::IsItemActive() && !s.keep_text[i] && stale) {
+      // In step with the live orientation whenever the user is not typing here; formatted only when the
+      // orientation changed, into storage kept from frame to frame.
       s.error[i].clear();
-      std::string text = format_orientation_field(row.field, q, convention);
+      s.shown[i] = glm::dquat(q);
+      s.shown_convention[i] = convention.name();
+      std::string& text = s.formatted;
+      format_orientation_field(row.field, q, convention, text);
       if (row.field == OrientationField::matrix) {
-        // Three rows on three lines: the comma after every third number becomes a line break.
+        // Three rows on three lines: the comma after every third number becomes a line break, and the
+        // space after it goes.
         int commas = 0;
-        for (char& c : text)
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < text.size(); ++k) {
+          char c = text[k];
           if (c == ',' && ++commas % 3 == 0) c = '\n';
-        std::string tidy;
-        for (std::size_t k = 0; k < text.size(); ++k)
-          if (!(text[k] == ' ' && k > 0 && text[k - 1] == '\n')) tidy += text[k];
-        text = tidy;
+          if (c == ' ' && kept > 0 && text[kept - 1] == '\n') continue;
+          text[kept++] = c;
+        }
+        text.resize(kept);
       }
       std::strncpy(buf.data(), text.c_str(), buf.size() - 1);
       buf[buf.size() - 1] = '\0';

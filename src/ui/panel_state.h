@@ -24,6 +24,9 @@ struct OrientationPanelState {
   std::array<bool, kFields> keep_text{};  // show the refused text until the field is edited again
   std::array<std::string, kFields> error;  // the last refusal per field
   std::string copied;                      // the last SPEC put on the clipboard
+  std::string formatted;                   // scratch for the live text, kept to reuse its storage
+  std::array<glm::dquat, kFields> shown{};  // the orientation each field's text was made from
+  std::array<std::string, kFields> shown_convention;  // ... and the Euler convention
 };
 
 struct GimbalPanelState {
