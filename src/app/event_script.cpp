@@ -374,6 +374,47 @@ EventScriptParseResult read_event_script_file(const std::string& path) {
 
 // --- Writing ---
 
+namespace {
+
+// `,"key":value` for each field the change names, in k_setting_names order: the one place the settings'
+// names and number formats are written (set lines and STATE.json both use it).
+void append_settings_fields(std::string& out, const SettingsChange& change) {
+  const TrackballSettings& s = change.values;
+  auto field = [&](const char* key, const std::string& value) {
+    out += ",\"";
+    out += key;
+    out += "\":";
+    out += value;
+  };
+  for (const FieldName& f : k_setting_names) {
+    if (!(change.fields & f.field)) continue;
+    switch (f.field) {
+      case setting_variant: field(f.name, quoted(name_of(s.mode))); break;
+      case setting_angle: field(f.name, quoted(name_of(s.angle))); break;
+      case setting_surface: field(f.name, quoted(name_of(s.surface))); break;
+      case setting_ball: field(f.name, quoted(name_of(s.ball))); break;
+      case setting_frame: field(f.name, quoted(name_of(s.frame))); break;
+      case setting_spin: field(f.name, s.spin ? "true" : "false"); break;
+      case setting_radius_fraction: field(f.name, shortest(s.radius_fraction)); break;
+      case setting_gain: field(f.name, shortest(s.gain)); break;
+      case setting_half_life_s: field(f.name, shortest(s.spin_half_life_s)); break;
+      case setting_max_spin_deg_s: field(f.name, shortest(s.max_spin_deg_s)); break;
+      case setting_snap_deg: field(f.name, shortest(s.snap_deg)); break;
+      case setting_snap_duration_s: field(f.name, shortest(s.snap_duration_s)); break;
+      default: break;
+    }
+  }
+}
+
+}  // namespace
+
+std::string format_settings_object(const TrackballSettings& settings) {
+  std::string fields;
+  append_settings_fields(fields, change_all(settings));
+  fields[0] = '{';  // the first field's leading comma
+  return fields + "}";
+}
+
 std::string format_script_event(const ScriptEvent& e) {
   std::string out = "{\"t\":" + shortest(e.t_s) + ",\"event\":\"" + name_of(e.type) + "\"";
   auto field = [&](const char* key, const std::string& value) {
@@ -391,28 +432,9 @@ std::string format_script_event(const ScriptEvent& e) {
       field("width", std::to_string(e.size.x));
       field("height", std::to_string(e.size.y));
       break;
-    case ScriptEventType::set: {
-      const TrackballSettings& s = e.settings.values;
-      for (const FieldName& f : k_setting_names) {
-        if (!(e.settings.fields & f.field)) continue;
-        switch (f.field) {
-          case setting_variant: field(f.name, quoted(name_of(s.mode))); break;
-          case setting_angle: field(f.name, quoted(name_of(s.angle))); break;
-          case setting_surface: field(f.name, quoted(name_of(s.surface))); break;
-          case setting_ball: field(f.name, quoted(name_of(s.ball))); break;
-          case setting_frame: field(f.name, quoted(name_of(s.frame))); break;
-          case setting_spin: field(f.name, s.spin ? "true" : "false"); break;
-          case setting_radius_fraction: field(f.name, shortest(s.radius_fraction)); break;
-          case setting_gain: field(f.name, shortest(s.gain)); break;
-          case setting_half_life_s: field(f.name, shortest(s.spin_half_life_s)); break;
-          case setting_max_spin_deg_s: field(f.name, shortest(s.max_spin_deg_s)); break;
-          case setting_snap_deg: field(f.name, shortest(s.snap_deg)); break;
-          case setting_snap_duration_s: field(f.name, shortest(s.snap_duration_s)); break;
-          default: break;
-        }
-      }
+    case ScriptEventType::set:
+      append_settings_fields(out, e.settings);
       break;
-    }
     case ScriptEventType::press: {
       position();
       std::string mods;

@@ -86,6 +86,8 @@ EventScriptParseResult read_event_script_file(const std::string& path);
 std::string format_script_event(const ScriptEvent& event);
 // All events, one per line, each ending in '\n'. parse_event_script gives the events back.
 std::string format_event_script(const EventScript& script);
+// Every setting as one JSON object with a "set" line's keys and numbers ({"variant":"absolute",...}).
+std::string format_settings_object(const TrackballSettings& settings);
 
 const char* name_of(ScriptEventType type);
 const char* name_of(ScriptKey key);

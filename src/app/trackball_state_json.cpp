@@ -6,6 +6,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "app/event_script.h"
 #include "app/rotation_report.h"
 
 namespace qv {
@@ -41,20 +42,7 @@ void write_trackball_state(JsonWriter& json, const Trackball& tb, double time_s)
   json.end_object();
 
   // The same keys and names as an event script's "set" line, so this object can be pasted into one.
-  json.key("settings").begin_object();
-  json.key("variant").value(name_of(s.mode));
-  json.key("angle").value(name_of(s.angle));
-  json.key("surface").value(name_of(s.surface));
-  json.key("ball").value(name_of(s.ball));
-  json.key("radius_fraction").value_float(s.radius_fraction);
-  json.key("gain").value_float(s.gain);
-  json.key("spin").value(s.spin);
-  json.key("half_life_s").value_float(s.spin_half_life_s);
-  json.key("max_spin_deg_s").value_float(s.max_spin_deg_s);
-  json.key("snap_deg").value_float(s.snap_deg);
-  json.key("frame").value(name_of(s.frame));
-  json.key("snap_duration_s").value_float(s.snap_duration_s);
-  json.end_object();
+  json.key("settings").raw(format_settings_object(s));
 
   json.key("dragging").value(tb.dragging());
   json.key("snapping").value(tb.snapping());

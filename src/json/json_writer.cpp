@@ -141,6 +141,12 @@ JsonWriter& JsonWriter::null() {
   return *this;
 }
 
+JsonWriter& JsonWriter::raw(std::string_view json_text) {
+  before_value();
+  out_ += json_text;
+  return *this;
+}
+
 JsonWriter& JsonWriter::numbers(const double* values, int count) {
   begin_array();
   stack_.back().inline_array = true;

@@ -28,6 +28,8 @@ class JsonWriter {
   JsonWriter& value(std::string_view text);
   JsonWriter& value(const char* text) { return value(std::string_view(text)); }
   JsonWriter& null();
+  // An already serialised JSON value (e.g. an object another writer made), inserted as it is.
+  JsonWriter& raw(std::string_view json_text);
 
   // An array of numbers on one line, e.g. a quaternion or a matrix row.
   JsonWriter& numbers(const double* values, int count);
