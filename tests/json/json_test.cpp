@@ -1,0 +1,81 @@
+// The JSON parser refuses what RFC 8259 refuses (with the line and column), never recurses past its depth
+// limit, and the writer's numbers parse back to the same double.
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "json/json_parse.h"
+#include "json/json_writer.h"
+
+namespace qv {
+namespace {
+
+TEST(JsonParse, ReadsEveryKindOfValueAndKeepsKeyOrder) {
+  JsonParseResult r = parse_json(R"({"b":[1,-2.5e3,true,false,null],"a":"x\u00e9\n","c":{}})");
+  ASSERT_TRUE(r.value) << r.error;
+  ASSERT_EQ(r.value->object.size(), 3u);
+  EXPECT_EQ(r.value->object[0].first, "b");
+  const JsonValue& b = *r.value->find("b");
+  ASSERT_EQ(b.array.size(), 5u);
+  EXPECT_EQ(b.array[1].number, -2500.0);
+  EXPECT_TRUE(b.array[2].boolean);
+  EXPECT_TRUE(b.array[4].is_null());
+  EXPECT_EQ(r.value->find("a")->string, "x\xc3\xa9\n");
+  EXPECT_TRUE(r.value->find("c")->is_object());
+  EXPECT_EQ(r.value->find("missing"), nullptr);
+}
+
+TEST(JsonParse, RefusesWhatTheRfcRefusesWithAPosition) {
+  for (const char* bad : {"", "{", "[1,]", "{\"a\":1,}", "01", "1.", ".5", "NaN", "Infinity", "'x'", "{a:1}",
+                          "\"\\x\"", "\"\x01\"", "[1] 2", "tru", "\"\\ud800\""}) {
+    JsonParseResult r = parse_json(bad);
+    EXPECT_FALSE(r.value) << bad;
+    EXPECT_EQ(r.error.rfind("line 1, column ", 0), 0u) << bad << ": " << r.error;
+  }
+  JsonParseResult r = parse_json("{\n  \"a\" 1}");
+  EXPECT_EQ(r.error, "line 2, column 7: expected ':'");
+}
+
+TEST(JsonParse, DeepNestingIsRefusedNotRecursedInto) {
+  std::string deep(100000, '[');
+  JsonParseResult r = parse_json(deep, 64);
+  ASSERT_FALSE(r.value);
+  EXPECT_NE(r.error.find("nesting deeper than 64"), std::string::npos) << r.error;
+  std::string ok = std::string(64, '[') + std::string(64, ']');
+  EXPECT_TRUE(parse_json(ok, 64).value);
+}
+
+TEST(JsonWriter, DoublesAndFloatsRoundTripExactly) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1e6, 1e6);
+  for (int i = 0; i < 2000; ++i) {
+    double d = u(rng) * std::pow(10.0, static_cast<int>(rng() % 40) - 20);
+    float f = static_cast<float>(d);
+    JsonWriter json(false);
+    json.begin_array().value(d).value_float(f).end_array();
+    JsonParseResult r = parse_json(json.str());
+    ASSERT_TRUE(r.value) << json.str();
+    EXPECT_EQ(r.value->array[0].number, d);
+    EXPECT_EQ(static_cast<float>(r.value->array[1].number), f);
+  }
+}
+
+TEST(JsonWriter, NonFiniteBecomesNullAndStringsAreEscaped) {
+  JsonWriter json(false);
+  json.begin_object()
+      .key("nan").value(std::numeric_limits<double>::quiet_NaN())
+      .key("text").value("a\"b\\c\n\x01")
+      .key("raw").raw("{\"x\":1}")
+      .end_object();
+  EXPECT_EQ(json.str(), "{\"nan\":null,\"text\":\"a\\\"b\\\\c\\n\\u0001\",\"raw\":{\"x\":1}}");
+  JsonParseResult r = parse_json(json.str());
+  ASSERT_TRUE(r.value) << r.error;
+  EXPECT_EQ(r.value->find("text")->string, "a\"b\\c\n\x01");
+  EXPECT_EQ(r.value->find("raw")->find("x")->number, 1.0);
+}
+
+}  // namespace
+}  // namespace qv
