@@ -60,7 +60,7 @@ def add(figure, q, ref, ratio, target, met):
 
 # --- 1. quatview render vs f3d, process start -> PNG written, 1024x1024 ---
 f3d = shutil.which("f3d") and display
-for label, model, target in [("render 1M triangles 1024²", f"{work}/sphere_1000000.glb", 0.35),
+for label, model, target in [("render 1M triangles 1024²", f"{work}/sphere_1000000.glb", 0.25),
                              ("render bundled model 1024²", bundled, 0.25),
                              ("render 10k triangles 1024²", f"{work}/sphere_10000.glb", None)]:
     q_cmd = ([quatview, "render", model, "-o", f"{work}/q.png", "--size", "1024x1024"], env_with())
