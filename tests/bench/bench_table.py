@@ -12,6 +12,9 @@ interleaved run by run (the machine is shared), and the same runs give the peak 
 """
 import json, os, shutil, statistics, subprocess, sys, time
 
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree by the import below
+import window_drag
+
 build, work, display, runs, bundled = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
 quatview = os.path.join(build, "quatview")
 bench_dir = os.path.join(build, "bench")
@@ -125,7 +128,72 @@ if display:
 else:
     add("idle window CPU", "no display", "—", "—", "≈ 0", "n/a")
 
-# --- 5. trackball per event, rotation micro-benchmarks beside the lecture's (G. Zachmann, "Rotationen", Computer-Graphik I, University of Bremen) FLOP counts ---
+# --- 5. a real-window drag: xdotool at ~120 moves/s; the frames the window reports, with and without its
+# interactive frames (off: every frame is the full still frame) ---
+def drag_rows(label, on, off):
+    """The rows of one model from the frames objects of its two drags (None: no figures, and the reason is
+    on stderr already)."""
+    f = window_drag.figure
+    p50, p95, count = (f(on, "interactive", k) for k in ("p50_ms", "p95_ms", "count"))
+    # Off, every frame is a still one: the reference is then the still frames' p50 and max.
+    if f(off, "interactive", "count"):
+        ref, spread = f(off, "interactive", "p50_ms"), f(off, "interactive", "p95_ms")
+        ref_cell = f"off {ref:.1f} / {spread:.1f} ms" if ref is not None and spread is not None else "off n/a"
+    else:
+        ref, spread = f(off, "still", "p50_ms"), f(off, "still", "max_ms")
+        ref_cell = f"off {ref:.1f} / max {spread:.1f} ms" if ref is not None and spread is not None else "off n/a"
+    if None not in (p50, p95, count):
+        add(f"drag {label}, interactive p50/p95", f"{p50:.1f} / {p95:.1f} ms, {count:.0f} frames", ref_cell,
+            f"{p50 / ref:.2f}" if ref else "—", "≤ 16.7 / ≤ 25 ms", "yes" if p50 <= 16.7 and p95 <= 25 else "NO")
+    else:
+        if on is not None:
+            print(f"bench: drag {label}: the window's frames lack interactive count, p50_ms or p95_ms", file=sys.stderr)
+        add(f"drag {label}, interactive p50/p95", "n/a", ref_cell, "—", "≤ 16.7 / ≤ 25 ms", "n/a")
+    still, still_p50, ref_still = (f(on, "still_after_input_ms", "max"), f(on, "still_after_input_ms", "p50"),
+                                   f(off, "still_after_input_ms", "max"))
+    ref_cell = f"off {ref_still:.0f} ms" if ref_still is not None else "off n/a"
+    if still is not None:
+        p50_note = f" (p50 {still_p50:.0f})" if still_p50 is not None else ""
+        add(f"drag {label}, still frame after input (max)", f"{still:.0f} ms{p50_note}", ref_cell, "—", "≤ 150 ms",
+            "yes" if still <= 150 else "NO")
+    else:
+        if on is not None:
+            print(f"bench: drag {label}: the window's frames lack still_after_input_ms.max", file=sys.stderr)
+        add(f"drag {label}, still frame after input (max)", "n/a", ref_cell, "—", "≤ 150 ms", "n/a")
+
+drag_env = env_with(display)
+move_rates = []
+drag_sizes = [(10000, "10k"), (100000, "100k"), (1000000, "1M")]
+for n, label in drag_sizes:
+    frames = {}
+    for interactive_frames in (True, False):
+        mode = "on" if interactive_frames else "off"
+        if not display:
+            frames[mode] = None
+            continue
+        try:
+            result = window_drag.drag(quatview, f"{work}/sphere_{n}.glb", f"{work}/drag_{label}_{mode}", drag_env,
+                                      interactive_frames)
+            frames[mode] = result["frames"]
+            move_rates.append(result["moves_per_s"])
+            if result["spinning"]:
+                print(f"bench: drag {label}, interactive frames {mode}: still spinning at exit", file=sys.stderr)
+        except window_drag.DragFailed as e:
+            print(f"bench: drag {label}, interactive frames {mode}: {e}", file=sys.stderr)
+            frames[mode] = None
+            if e.moves_per_s:
+                move_rates.append(e.moves_per_s)
+    drag_rows(label, frames["on"], frames["off"])
+move_rates = [r for r in move_rates if r]
+sent = f"xdotool, {window_drag.MOVES_PER_S}/s for {window_drag.DRAG_S:g} s"
+if move_rates:
+    add("drag moves the window got (min–max)", f"{min(move_rates):.0f}–{max(move_rates):.0f} /s", sent, "—",
+        f"≈ {window_drag.MOVES_PER_S} /s", "yes" if min(move_rates) >= 0.9 * window_drag.MOVES_PER_S else "NO")
+else:
+    add("drag moves the window got", "no display" if not display else "n/a", sent, "—",
+        f"≈ {window_drag.MOVES_PER_S} /s", "n/a")
+
+# --- 6. trackball per event, rotation micro-benchmarks beside the lecture's (G. Zachmann, "Rotationen", Computer-Graphik I, University of Bremen) FLOP counts ---
 tb = gbench("trackball_bench", env_with())
 per_event = {k: v["real_time"] for k, v in tb.items() if k.startswith("BM_Move") or k == "BM_UpdateSpinning"}
 per_event["BM_PressMoveRelease (per event)"] = tb["BM_PressMoveRelease"]["real_time"] / 3
