@@ -72,4 +72,20 @@ Parts closed_parts(const MeshData& mesh) {
   return parts;
 }
 
+std::size_t unmatched_edges(const MeshData& mesh) {
+  std::map<std::pair<Key, Key>, long> directed_edges;
+  for (std::size_t t = 0; t < mesh.indices.size() / 3; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      ++directed_edges[{key_of(corner(mesh, t, k)), key_of(corner(mesh, t, (k + 1) % 3))}];
+    }
+  }
+  std::size_t unmatched = 0;
+  for (const auto& [edge, count] : directed_edges) {
+    const auto reverse = directed_edges.find({edge.second, edge.first});
+    const long reverse_count = reverse == directed_edges.end() ? 0 : reverse->second;
+    if (count > reverse_count) unmatched += static_cast<std::size_t>(count - reverse_count);
+  }
+  return unmatched;
+}
+
 }  // namespace qv::test

@@ -1,5 +1,5 @@
 // mesh_properties.h: geometric checks shared by the mesh and .glb tests — closed parts, their signed
-// volumes (positive when every triangle is counter-clockwise seen from outside), and face normals.
+// volumes (positive when every triangle is counter-clockwise seen from outside), holes, and face normals.
 #pragma once
 
 #include <cstddef>
@@ -25,5 +25,9 @@ struct Parts {
   std::vector<double> signed_volumes;
 };
 Parts closed_parts(const MeshData& mesh);
+
+// Directed edges a->b (by exact position) not matched by as many b->a: 0 for a surface without holes or
+// cracks, even where it folds over itself (which closed_parts counts as not closed).
+std::size_t unmatched_edges(const MeshData& mesh);
 
 }  // namespace qv::test
