@@ -10,6 +10,7 @@
 #include "gltf/extension_support.h"
 #include "gltf/load_model.h"
 #include "json/json_writer.h"
+#include "mesh/mesh_lod.h"
 #include "text/printable.h"
 
 namespace qv {
@@ -52,7 +53,7 @@ bool is_required(const ModelSummary& s, const std::string& name) {
   return false;
 }
 
-void print_json(const std::string& path, const LoadedModel& result, std::ostream& out) {
+void print_json(const std::string& path, const LoadedModel& result, const LodSet& lod, std::ostream& out) {
   const ModelSummary& s = result.summary;
   const Bounds& bounds = result.mesh.bounds;
   JsonWriter json;
@@ -70,6 +71,15 @@ void print_json(const std::string& path, const LoadedModel& result, std::ostream
   json.key("triangles").value(static_cast<unsigned long long>(s.triangle_count));
   json.key("lines").value(static_cast<unsigned long long>(s.line_count));
   json.key("points").value(static_cast<unsigned long long>(s.point_count));
+  json.key("interaction").begin_object();
+  json.key("lod_triangles").begin_array();
+  for (const LodLevel& level : lod.levels) json.value(static_cast<unsigned long long>(level.triangle_count()));
+  json.end_array();
+  json.key("lod_errors").begin_array();
+  for (const LodLevel& level : lod.levels) json.value_float(level.error);
+  json.end_array();
+  json.key("note").value(lod.note);
+  json.end_object();
   json.key("bounds").begin_object();
   write_vec3(json, "min", bounds.min);
   write_vec3(json, "max", bounds.max);
@@ -119,7 +129,7 @@ void print_json(const std::string& path, const LoadedModel& result, std::ostream
   out << json.str() << "\n";
 }
 
-void print_text(const std::string& path, const LoadedModel& result, std::ostream& out) {
+void print_text(const std::string& path, const LoadedModel& result, const LodSet& lod, std::ostream& out) {
   const ModelSummary& s = result.summary;
   const Bounds& bounds = result.mesh.bounds;
   out << "model:        " << path << " (" << s.container << (s.generator.empty() ? "" : ", " + s.generator) << ")\n";
@@ -133,6 +143,7 @@ void print_text(const std::string& path, const LoadedModel& result, std::ostream
   out << "triangles:    " << s.triangle_count << "\n";
   if (s.line_count) out << "lines:        " << s.line_count << "\n";
   if (s.point_count) out << "points:       " << s.point_count << "\n";
+  out << "interaction:  " << lod.note << "\n";
   out << "bounds:       min " << vec3_text(bounds.min) << " max " << vec3_text(bounds.max) << "\n";
   out << "sphere:       centre " << vec3_text(bounds.center) << " radius " << bounds.radius << "\n";
   out << "materials:    " << s.material_count << "\n";
@@ -201,10 +212,11 @@ int run_info_command(const std::vector<std::string>& args, std::ostream& out, st
     err << "quatview info: " << printable(result.error().message, 1024) << "\n";
     return 2;
   }
+  const LodSet lod = build_lod_levels(result->mesh);
   if (as_json) {
-    print_json(path, *result, out);
+    print_json(path, *result, lod, out);
   } else {
-    print_text(path, *result, out);
+    print_text(path, *result, lod, out);
   }
   return 0;
 }

@@ -1,6 +1,8 @@
 // `quatview info`: the report of a real sample (Box: 12 triangles, 24 vertices, a unit cube), its
-// --json form read back with parse_json, and exit code 2 with a one-line error for what does not load.
+// --json form read back with parse_json, the interaction levels of a generated sphere, and exit code 2
+// with a one-line error for what does not load.
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -8,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli/generate_command.h"
 #include "cli/info_command.h"
 #include "json/json_parse.h"
 
@@ -40,7 +43,36 @@ TEST(InfoCommand, TextReportOfBox) {
   EXPECT_NE(out.find("vertices:     24\n"), std::string::npos) << out;
   EXPECT_NE(out.find("meshes:       1\n"), std::string::npos) << out;
   EXPECT_NE(out.find("min (-0.5, -0.5, -0.5) max (0.5, 0.5, 0.5)"), std::string::npos) << out;
+  EXPECT_NE(out.find("\ninteraction:  full mesh (12 triangles: few enough)\nbounds:"), std::string::npos) << out;
   EXPECT_TRUE(err.empty());
+}
+
+// A sphere of 300,000 triangles gets both default levels (at most 1.5 times 200,000 and 50,000).
+TEST(InfoCommand, BigModelReportsItsInteractionLevels) {
+  const std::string path = ::testing::TempDir() + "quatview_info_sphere.glb";
+  std::ostringstream generated, generate_err;
+  ASSERT_EQ(run_generate_command({"sphere", "--triangles", "300000", "-o", path}, generated, generate_err), 0)
+      << generate_err.str();
+  std::string out, err;
+  ASSERT_EQ(run({path}, &out, &err), 0) << err;
+  const std::size_t line = out.find("\ninteraction:  LOD ");
+  ASSERT_NE(line, std::string::npos) << out;
+  EXPECT_NE(out.find(" of the radius)\n", line), std::string::npos) << out;
+
+  ASSERT_EQ(run({path, "--json"}, &out, &err), 0) << err;
+  const Expected<JsonValue> parsed = parse_json(out);
+  ASSERT_TRUE(parsed.has_value()) << parsed.error().message << "\n" << out;
+  const JsonValue* interaction = parsed->find("interaction");
+  ASSERT_TRUE(interaction && interaction->find("lod_triangles") && interaction->find("note")) << out;
+  const std::vector<JsonValue>& triangles = interaction->find("lod_triangles")->array;
+  ASSERT_EQ(triangles.size(), 2u) << out;
+  EXPECT_GT(triangles[0].number, 0);
+  EXPECT_LE(triangles[0].number, 300'000);
+  EXPECT_GT(triangles[1].number, 0);
+  EXPECT_LE(triangles[1].number, 75'000);
+  EXPECT_LT(triangles[1].number, triangles[0].number);
+  EXPECT_EQ(interaction->find("note")->string.rfind("LOD ", 0), 0u) << out;
+  std::remove(path.c_str());
 }
 
 TEST(InfoCommand, JsonReportReadsBack) {
@@ -58,6 +90,10 @@ TEST(InfoCommand, JsonReportReadsBack) {
   EXPECT_NEAR(root.find("bounds")->find("radius")->number, std::sqrt(3.0) / 2.0, 1e-6);
   EXPECT_TRUE(root.find("warnings")->is_array());
   EXPECT_TRUE(root.find("extensions_required")->array.empty());
+  const JsonValue* interaction = root.find("interaction");
+  ASSERT_TRUE(interaction && interaction->find("lod_triangles")) << out;
+  EXPECT_TRUE(interaction->find("lod_triangles")->array.empty());
+  EXPECT_EQ(interaction->find("note")->string, "full mesh (12 triangles: few enough)");
 }
 
 TEST(InfoCommand, ExtensionsAreListedWithWhetherTheyAreRead) {
