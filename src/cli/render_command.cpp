@@ -30,6 +30,9 @@ const ArgumentSpec& render_arguments() {
         "pbr (default): metallic-roughness materials under a studio rig and\n"
         "environment; flat: base colour, one light (the teaching shading)"},
        {"--camera", "", 1, "N", "look through the model file's camera N (quatview info lists them)"},
+       {"--frame", "", 1, "still|interactive",
+        "still (default): the full picture; interactive: what the window draws while\n"
+        "the model moves (the coarsest simplified mesh, half the resolution stretched)"},
        {"--ui", "", 0, "", "draw the panels too"},
        {"--panels", "", 1, "FILE.ini", "with --ui: start from this imgui.ini (open panels, panel choices); read only"},
        {"--content-scale", "", 1, "S", "with --ui: HiDPI content scale 1 or 2 (fonts and panels scale; default 1)"},
@@ -67,6 +70,7 @@ struct RenderArgs {
   bool overlay = false;
   bool ui = false;
   bool flat_shading = false;
+  bool interactive_frame = false;
   int file_camera = -1;
   std::string script;
   std::string state_out;
@@ -129,6 +133,11 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
       return usage_error(err, "--shading takes pbr or flat, got " + quoted_printable(*v));
     a.flat_shading = *v == "flat";
   }
+  if (const std::string* v = given.value("--frame")) {
+    if (*v != "still" && *v != "interactive")
+      return usage_error(err, "--frame takes still or interactive, got " + quoted_printable(*v));
+    a.interactive_frame = *v == "interactive";
+  }
   if (const std::string* v = given.value("--camera")) {
     char* end = nullptr;
     const long index = std::strtol(v->c_str(), &end, 10);
@@ -172,6 +181,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   options.zoom = a.zoom;
   options.overlay = a.overlay;
   options.flat_shading = a.flat_shading;
+  options.interactive_frame = a.interactive_frame;
   options.file_camera = a.file_camera;
   options.ui = a.ui;
   options.script_path = a.script;

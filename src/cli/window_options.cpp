@@ -21,6 +21,9 @@ const ArgumentSpec& window_arguments() {
         "(`quatview render MODEL --script FILE.jsonl` replays it)"},
        {"--state-out", "", 1, "STATE.json", "write the final state at exit, as `quatview render --state-out` does"},
        {"--content-scale", "", 1, "S", "text and panels at content scale 1 or 2 (default: the monitor's)"},
+       {"--interactive-frames", "", 1, "on|off",
+        "lighter frames while the model moves, the full picture 0.1 s after it rests (default on;\n"
+        "off: every frame is the full picture)"},
        {"--exit-after", "", 1, "SECONDS", ""},
        {"--screenshot-on-exit", "", 1, "FILE.png", ""},
        {"--help", "-h", 0, "", ""}},
@@ -78,6 +81,11 @@ Expected<WindowCommand> parse_window_options(const std::vector<std::string>& arg
     if (*v != "1" && *v != "2")
       return fail(ErrorKind::bad_input, "--content-scale takes 1 or 2, got " + quoted_printable(*v));
     options.content_scale = *v == "2" ? 2.0f : 1.0f;
+  }
+  if (const std::string* v = given.value("--interactive-frames")) {
+    if (*v != "on" && *v != "off")
+      return fail(ErrorKind::bad_input, "--interactive-frames takes on or off, got " + quoted_printable(*v));
+    options.interactive_frames = *v == "on";
   }
   return command;
 }

@@ -93,7 +93,13 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   result.warnings = loaded->warnings;
   if (script_error) return fail(*script_error);
   if (gl_error) return fail(*gl_error);
+  // The interactive frame's simplified levels are built as the window builds them, and waited for.
+  viewer->set_builds_levels(options.interactive_frame);
   viewer->set_model(std::move(loaded->mesh), model_path, loaded->warnings, loaded->summary);
+  if (options.interactive_frame) {
+    viewer->wait_for_levels();
+    viewer->set_frame_quality(viewer->interactive_quality().coarsest());
+  }
   viewer->settings().show_overlay = options.overlay;
   viewer->settings().shading = options.flat_shading ? Shading::flat : Shading::pbr;
   viewer->settings().show_panels = options.ui;

@@ -22,7 +22,9 @@ struct HeadlessOptions {
   float zoom = 1.0f;
   bool overlay = false;
   bool ui = false;
-  bool flat_shading = false;   // the flat teaching shading instead of the metallic-roughness PBR
+  bool flat_shading = false;  // the flat teaching shading instead of the metallic-roughness PBR
+  // The window's interactive frame at its coarsest (viewer/frame_quality.h) instead of the still one.
+  bool interactive_frame = false;
   int file_camera = -1;        // look through the model file's camera of this index (-1: the framing)
   std::string script_path;     // event script to replay first (JSON Lines)
   std::string state_out_path;  // STATE.json to write after the replay

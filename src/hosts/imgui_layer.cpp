@@ -45,12 +45,19 @@ Expected<void> ImGuiLayer::init(GlfwWindow* window, const std::string& ini_path,
     ImGui::DestroyContext();
     return fail(ErrorKind::no_display, "ImGui's OpenGL3 renderer failed to initialise");
   }
+  if (Expected<void> cache = cache_.init(); !cache) {
+    ImGui_ImplOpenGL3_Shutdown();
+    if (has_platform_) ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    return fail(ErrorKind::no_display, "the panel layer: " + cache.error().message);
+  }
   ready_ = true;
   return {};
 }
 
 void ImGuiLayer::shutdown() {
   if (!ready_) return;
+  cache_ = PanelCache();  // its GL objects go while the context is still current
   ImGui_ImplOpenGL3_Shutdown();
   if (has_platform_) ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -75,7 +82,12 @@ void ImGuiLayer::discard_frame() { ImGui::EndFrame(); }
 
 void ImGuiLayer::end_frame() { ImGui::Render(); }
 
-void ImGuiLayer::draw() { ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData()); }
+void ImGuiLayer::draw() {
+  if (cached_)
+    cache_.draw(ImGui::GetDrawData());
+  else
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
 
 bool ImGuiLayer::wants_mouse() const { return ready_ && ImGui::GetIO().WantCaptureMouse; }
 bool ImGuiLayer::wants_keyboard() const { return ready_ && ImGui::GetIO().WantCaptureKeyboard; }

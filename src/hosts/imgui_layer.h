@@ -8,6 +8,7 @@
 #include <glm/vec2.hpp>
 
 #include "error/error.h"
+#include "hosts/panel_cache.h"
 
 namespace qv {
 class GlfwWindow;
@@ -35,7 +36,11 @@ class ImGuiLayer {
   void discard_frame();
   // Ends the frame's UI pass; draw() then renders it over the bound framebuffer.
   void end_frame();
+  // Draws the panels over the bound framebuffer: through the cached layer (panel_cache.h) unless
+  // set_cached(false), which draws ImGui's lists straight (for comparison).
   void draw();
+  void set_cached(bool cached) { cached_ = cached; }
+  const PanelCache& cache() const { return cache_; }
   void end_frame_and_draw() {
     end_frame();
     draw();
@@ -46,6 +51,8 @@ class ImGuiLayer {
 
  private:
   bool ready_ = false;
+  bool cached_ = true;
+  PanelCache cache_;
   bool has_platform_ = false;
   std::string ini_path_;
 };

@@ -40,6 +40,12 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
     recorder_.record(e, false);
     viewer_.handle(e);
   };
+  // The window draws interactive frames while something moves, multisampled still frames at rest, and
+  // the simplified levels the interactive frames use are built once the model is shown.
+  viewer_.set_automatic_quality(true);
+  viewer_.set_still_samples(kWindowStillSamples);
+  viewer_.set_builds_levels(true);
+  viewer_.settings().interactive_frames = options_.interactive_frames;
   if (!options_.record_path.empty())
     recorder_.start(window_.window_size(), viewer_.trackball().settings(), viewer_.settings().ball_follows_model,
                     window_.time_s());
@@ -48,7 +54,12 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
 double WindowSession::wait_timeout_s() const {
   // Idle: sleep in the event wait until input arrives (no redraw, no CPU); the timeout lets a status
   // message expire and --exit-after fire.
-  return viewer_.needs_redraw() || ui_involved_ ? 0.0 : 0.25;
+  if (viewer_.needs_redraw() || ui_involved_ || trailing_frame_) return 0.0;
+  // Held still mid-drag: wake when the still frame falls due.
+  const double now = window_.time_s();
+  if (viewer_.still_frame_due(now)) return 0.0;
+  if (const double at = viewer_.still_frame_at_s(); at >= 0.0) return std::clamp(at - now, 0.0, 0.25);
+  return 0.25;
 }
 
 void WindowSession::handle(const InputEvent& e) {
@@ -63,6 +74,8 @@ void WindowSession::handle(const InputEvent& e) {
   // A click or key the panels took may open, close or resize one: ImGui sizes it over a few frames.
   if (captured) settle_frames_ = std::max(settle_frames_, 3);
   input_this_turn_ = true;
+  if (first_event_s_ < 0.0) first_event_s_ = e.time_s;
+  if (pointer || keyboard) last_input_s_ = e.time_s;
   recorder_.record(e, captured);
   viewer_.handle(e, ui_.wants_mouse(), ui_.wants_keyboard());
 }
@@ -72,10 +85,12 @@ bool WindowSession::needs_frame() {
   frame_start_s_ = now;
   viewer_.advance(now);  // status messages expire, a finished load arrives
   recorder_.record_settings(viewer_.trackball().settings(), viewer_.settings().ball_follows_model, now);
+  recorder_.record_interactive_frames(viewer_.settings().interactive_frames, now);
   quitting_ = quitting_ || window_.should_close() || (options_.exit_after_s > 0.0 && now >= options_.exit_after_s);
   // The window system lost the picture (mapped, uncovered): draw it again.
   const bool exposed = window_.take_refresh_request();
-  return viewer_.needs_redraw() || ui_involved_ || quitting_ || exposed || settle_frames_ > 0 || trailing_frame_;
+  return viewer_.needs_redraw() || ui_involved_ || quitting_ || exposed || settle_frames_ > 0 || trailing_frame_ ||
+         viewer_.still_frame_due(now);
 }
 
 void WindowSession::run_panels() {
@@ -116,15 +131,37 @@ void WindowSession::after_frame() {
 void WindowSession::end_frame() {
   // With GL checks on (Debug builds, QUATVIEW_GL_CHECKS=1) the window says what went wrong, once per error.
   for (const std::string& gl_error : take_gl_errors()) std::cerr << "quatview: OpenGL error: " << gl_error << "\n";
-  // The readout: this frame's work, from input to the swap (shown next frame; idle waits excluded).
-  viewer_.set_frame_ms(static_cast<float>((window_.time_s() - frame_start_s_) * 1000.0));
+  // The readout: this frame's work, from its first event to the swap (shown next frame; idle waits
+  // excluded). The event's time is its callback's, so the time it waited for this frame counts too.
+  const double end_s = window_.time_s();
+  const double start_s = first_event_s_ >= 0.0 ? std::min(first_event_s_, frame_start_s_) : frame_start_s_;
+  const double frame_ms = (end_s - start_s) * 1000.0;
+  viewer_.set_frame_ms(static_cast<float>(frame_ms));
+  ++stats_.drawn;
+  if (viewer_.scene_drawn()) {
+    if (viewer_.frame_quality().interactive) {
+      stats_.interactive.add(frame_ms);
+      viewer_.interactive_quality().report_interactive(frame_ms);
+      motion_since_still_ = true;
+    } else {
+      stats_.still.add(frame_ms);
+      viewer_.interactive_quality().report_still(frame_ms);
+      if (motion_since_still_ && last_input_s_ >= 0.0) stats_.still_after_input.add((end_s - last_input_s_) * 1000.0);
+      motion_since_still_ = false;
+    }
+  } else if (!viewer_.frame_quality().interactive && motion_since_still_) {
+    // The interactive picture already was the still one (a small model): it counts as shown now.
+    if (last_input_s_ >= 0.0) stats_.still_after_input.add((end_s - last_input_s_) * 1000.0);
+    motion_since_still_ = false;
+  }
+  first_event_s_ = -1.0;
   // ImGui settles hover and layout over one more frame after input it took.
   if (ui_involved_) viewer_.mark_dirty();
   ui_involved_ = false;
   // With Mesa's software rasteriser under X a swapped picture reaches the screen only with the next swap
   // (measured under Xvfb: the last move of a drag stayed unseen until the pointer moved again). After a
   // frame that handled input, one more frame of the same picture puts the last change on screen.
-  trailing_frame_ = input_this_turn_;
+  trailing_frame_ = input_this_turn_ || viewer_.scene_drawn();
   input_this_turn_ = false;
   if (settle_frames_ > 0) --settle_frames_;
   // A quit request ends the loop after one more frame, so that frame is the one --screenshot-on-exit keeps.
@@ -173,9 +210,10 @@ int WindowSession::finish(std::ostream& err) {
     }
   }
   const LayoutReport layout = layout_report(viewer_);
+  const FrameReport frames = stats_.report();
   if (!options_.state_out_path.empty()) {
     if (const Expected<void> written =
-            write_trackball_state_file(options_.state_out_path, viewer_.trackball(), now, &layout);
+            write_trackball_state_file(options_.state_out_path, viewer_.trackball(), now, &layout, &frames);
         !written) {
       err << "quatview: " << written.error().message << "\n";
       code = exit_code_of(written.error().kind);

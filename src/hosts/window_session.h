@@ -10,6 +10,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "hosts/frame_stats.h"
 #include "hosts/imgui_layer.h"
 #include "input/input_event.h"
 #include "platform/glfw_window.h"
@@ -27,7 +28,11 @@ struct WindowOptions {
   double exit_after_s = 0.0;       // > 0: quit after this long (tests)
   std::string screenshot_on_exit;  // write the last frame here when quitting (tests)
   float content_scale = 0.0f;      // --content-scale: 1 or 2 (0: the monitor's)
+  bool interactive_frames = true;  // --interactive-frames on|off (viewer/frame_quality.h)
 };
+
+// The window's still frames are drawn with this many samples (interactive frames may drop them).
+constexpr int kWindowStillSamples = 4;
 
 class WindowSession {
  public:
@@ -38,11 +43,13 @@ class WindowSession {
   double wait_timeout_s() const;
   // One event, from the window or from the panels: recorded, then handled by the viewer.
   void handle(const InputEvent& event);
-  // Whether this turn draws a frame (something changed, or it is time to quit).
+  // Whether this turn draws a frame (something changed, the still frame is due, or it is time to quit).
   bool needs_frame();
   // The panels' UI pass, before the 3D frame, so what they change shows in this frame. A typed
   // orientation runs the pass twice: every field then shows the new value in the same frame.
   void run_panels();
+  // The frames so far, as STATE.json reports them.
+  FrameReport frame_report() const { return stats_.report(); }
   // After the 3D frame, before the panels are drawn over it: what the viewer asks of the host, and a
   // screenshot without panels.
   void after_view();
@@ -75,6 +82,10 @@ class WindowSession {
   bool input_this_turn_ = false;  // an event was handled since the last frame
   bool trailing_frame_ = false;   // draw one more frame after a frame that handled input (window_session.cpp)
   double frame_start_s_ = 0.0;
+  double first_event_s_ = -1.0;      // the first event this frame handles (< 0: none yet)
+  double last_input_s_ = -1.0;       // the last pointer, wheel or key event
+  bool motion_since_still_ = false;  // interactive frames were drawn since the last still one
+  FrameStats stats_;
   double last_frame_s_ = -1.0;  // host time of the last drawn frame; < 0 before the first
   std::string title_model_;
   HostRequests requests_;

@@ -111,7 +111,9 @@ Expected<std::unique_ptr<GlfwWindow>> GlfwWindow::create(int width, int height, 
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // No multisampling here: the viewer draws its still frames multisampled offscreen and resolves them
+  // (render/scene_layer.h), so interactive frames and the panels do not pay for samples they do not use.
+  glfwWindowHint(GLFW_SAMPLES, 0);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
   GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window) {

@@ -1,4 +1,5 @@
-// glfw_window.h: the interactive host: a GLFW window with an OpenGL 3.3 core context (4x MSAA), vsync,
+// glfw_window.h: the interactive host: a GLFW window with an OpenGL 3.3 core context (no multisampling: the
+// viewer's still frames are multisampled offscreen), vsync,
 // and its input turned into InputEvents. GL is loaded through glfwGetProcAddress. Every event is filled
 // from the callback stream itself: a button, wheel or key event takes the position of the last
 // cursor-position callback and the time of its own callback (glfwGetCursorPos would ask the X server

@@ -17,6 +17,8 @@ void delete_gl_name(GlKind kind, unsigned name) {
     case GlKind::texture: glDeleteTextures(1, &name); break;
     case GlKind::shader: glDeleteShader(name); break;
     case GlKind::program: glDeleteProgram(name); break;
+    case GlKind::framebuffer: glDeleteFramebuffers(1, &name); break;
+    case GlKind::renderbuffer: glDeleteRenderbuffers(1, &name); break;
   }
 }
 
@@ -41,5 +43,17 @@ GlTexture make_gl_texture() {
 GlShader make_gl_shader(unsigned shader_stage) { return GlShader(glCreateShader(shader_stage)); }
 
 GlProgram make_gl_program() { return GlProgram(glCreateProgram()); }
+
+GlFramebuffer make_gl_framebuffer() {
+  GLuint name = 0;
+  glGenFramebuffers(1, &name);
+  return GlFramebuffer(name);
+}
+
+GlRenderbuffer make_gl_renderbuffer() {
+  GLuint name = 0;
+  glGenRenderbuffers(1, &name);
+  return GlRenderbuffer(name);
+}
 
 }  // namespace qv

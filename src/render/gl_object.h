@@ -9,7 +9,7 @@
 namespace qv {
 
 // Which glDelete* frees a name.
-enum class GlKind { buffer, vertex_array, texture, shader, program };
+enum class GlKind { buffer, vertex_array, texture, shader, program, framebuffer, renderbuffer };
 
 // glDelete* for one name of `kind`; 0 is ignored, as GL does.
 void delete_gl_name(GlKind kind, unsigned name);
@@ -48,6 +48,8 @@ using GlVertexArray = GlObject<GlKind::vertex_array>;
 using GlTexture = GlObject<GlKind::texture>;
 using GlShader = GlObject<GlKind::shader>;
 using GlProgram = GlObject<GlKind::program>;
+using GlFramebuffer = GlObject<GlKind::framebuffer>;
+using GlRenderbuffer = GlObject<GlKind::renderbuffer>;
 
 // New names (glGen*/glCreate*); the context must be current. shader_stage: GL_VERTEX_SHADER, ...
 GlBuffer make_gl_buffer();
@@ -55,5 +57,7 @@ GlVertexArray make_gl_vertex_array();
 GlTexture make_gl_texture();
 GlShader make_gl_shader(unsigned shader_stage);
 GlProgram make_gl_program();
+GlFramebuffer make_gl_framebuffer();
+GlRenderbuffer make_gl_renderbuffer();
 
 }  // namespace qv

@@ -55,6 +55,7 @@ void GpuMesh::upload(const MeshData& mesh) {
 
   auto attribute = [&](GLuint location, const void* data, std::size_t bytes, GLint components) {
     buffers_.push_back(make_buffer(GL_ARRAY_BUFFER, data, bytes));
+    attributes_.push_back({location, buffers_.back().get(), components});
     glEnableVertexAttribArray(location);
     glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
   };
@@ -147,6 +148,8 @@ void GpuMesh::upload(const MeshData& mesh) {
       sub.unlit = m.unlit;
     }
     if (sub.alpha_mode == AlphaMode::blend) sub.centre = centre_of(first, count);
+    if (mode == GL_TRIANGLES) triangle_materials_.push_back(sub);
+    if (mode != GL_TRIANGLES && sub.index_count > 0) tail_submeshes_.push_back(sub);
     if (sub.index_count > 0) submeshes_.push_back(sub);
   };
   if (mesh.submeshes.empty()) {
@@ -162,7 +165,66 @@ void GpuMesh::upload(const MeshData& mesh) {
     add_submesh(points_start + s.first_index, s.index_count, s.material, GL_POINTS);
     has_points_ = true;
   }
+  tail_index_offset_ = lines_start * index_size;
+  tail_index_count_ = mesh.line_indices.size() + mesh.point_indices.size();
   check_gl_errors("after GpuMesh::upload");
+}
+
+void GpuMesh::bind_attributes() const {
+  for (const Attribute& a : attributes_) {
+    glBindBuffer(GL_ARRAY_BUFFER, a.buffer);
+    glEnableVertexAttribArray(a.location);
+    glVertexAttribPointer(a.location, a.components, GL_FLOAT, GL_FALSE, 0, nullptr);
+  }
+}
+
+void GpuMesh::add_level(const std::vector<std::uint32_t>& indices, const std::vector<Submesh>& submeshes) {
+  // A mesh without submeshes has one; so may its level.
+  const std::vector<Submesh> whole = {{0, static_cast<std::uint32_t>(indices.size()), -1}};
+  const std::vector<Submesh>& runs = submeshes.empty() && triangle_materials_.size() == 1 ? whole : submeshes;
+  if (!vao_ || runs.size() != triangle_materials_.size()) return;  // not made from this mesh
+  for (std::uint32_t i : indices)
+    if (i >= vertex_count_) return;
+  const std::size_t index_size = index_type_ == GL_UNSIGNED_SHORT ? sizeof(std::uint16_t) : sizeof(std::uint32_t);
+  const std::size_t triangle_bytes = indices.size() * index_size, tail_bytes = tail_index_count_ * index_size;
+  Level level;
+  level.vao = make_gl_vertex_array();
+  glBindVertexArray(level.vao.get());
+  bind_attributes();
+  level.indices = make_gl_buffer();
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, level.indices.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangle_bytes + tail_bytes), nullptr, GL_STATIC_DRAW);
+  if (index_type_ == GL_UNSIGNED_SHORT) {
+    const std::vector<std::uint16_t> short_indices(indices.begin(), indices.end());
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(triangle_bytes), short_indices.data());
+  } else {
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(triangle_bytes), indices.data());
+  }
+  if (tail_bytes > 0) {
+    // The lines and points, copied from the full mesh's index buffer (the vertex array holds its binding).
+    GLint full = 0;
+    glBindVertexArray(vao_.get());
+    glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &full);
+    glBindVertexArray(0);
+    glBindBuffer(GL_COPY_READ_BUFFER, static_cast<GLuint>(full));
+    glBindBuffer(GL_COPY_WRITE_BUFFER, level.indices.get());
+    glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, static_cast<GLintptr>(tail_index_offset_),
+                        static_cast<GLintptr>(triangle_bytes), static_cast<GLsizeiptr>(tail_bytes));
+  }
+  glBindVertexArray(0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    GpuSubmesh sub = triangle_materials_[i];
+    sub.index_count = static_cast<int>(runs[i].index_count);
+    sub.index_byte_offset = runs[i].first_index * index_size;
+    if (sub.index_count > 0) level.submeshes.push_back(sub);
+  }
+  for (GpuSubmesh sub : tail_submeshes_) {
+    sub.index_byte_offset = sub.index_byte_offset - tail_index_offset_ + triangle_bytes;
+    level.submeshes.push_back(sub);
+  }
+  level.triangles = indices.size() / 3;
+  levels_.push_back(std::move(level));
+  check_gl_errors("after GpuMesh::add_level");
 }
 
 }  // namespace qv

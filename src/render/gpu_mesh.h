@@ -5,7 +5,9 @@
 // Move-only: it owns its GL objects (gl_object.h) and frees them when it dies or is replaced.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "mesh/mesh_data.h"
@@ -38,18 +40,46 @@ class GpuMesh {
  public:
   // Replaces any previous upload (its GL objects are freed). Needs a current GL 3.3 context.
   void upload(const MeshData& mesh);
+  // A simplified version of the triangles (mesh/mesh_lod.h): `indices` into the same vertices, one
+  // submesh per MeshData triangle submesh, in order. It gets its own index buffer and vertex array over
+  // the same vertex buffers; the lines and points stay as they are. Levels are numbered from 1.
+  void add_level(const std::vector<std::uint32_t>& indices, const std::vector<Submesh>& submeshes);
+  int level_count() const { return static_cast<int>(levels_.size()); }
 
   bool empty() const { return submeshes_.empty(); }
-  unsigned vertex_array() const { return vao_.get(); }
+  // Level 0 is the full mesh; a level past the last is the coarsest there is.
+  unsigned vertex_array(int level = 0) const { return level > 0 ? pick(level).vao.get() : vao_.get(); }
   unsigned index_type() const { return index_type_; }  // GL_UNSIGNED_SHORT or GL_UNSIGNED_INT
-  const std::vector<GpuSubmesh>& submeshes() const { return submeshes_; }
+  const std::vector<GpuSubmesh>& submeshes(int level = 0) const {
+    return level > 0 ? pick(level).submeshes : submeshes_;
+  }
   std::size_t vertex_count() const { return vertex_count_; }
-  std::size_t triangle_count() const { return triangle_count_; }
+  std::size_t triangle_count(int level = 0) const { return level > 0 ? pick(level).triangles : triangle_count_; }
   bool has_points() const { return has_points_; }
 
  private:
+  struct Level {
+    GlVertexArray vao;
+    GlBuffer indices;
+    std::vector<GpuSubmesh> submeshes;
+    std::size_t triangles = 0;
+  };
+  const Level& pick(int level) const { return levels_[std::size_t(std::min(level, level_count())) - 1]; }
+  void bind_attributes() const;
+
   GlVertexArray vao_;
   std::vector<GlBuffer> buffers_;
+  // What a level's vertex array repeats: each attribute's location, buffer and size; the constant
+  // values of the ones without a buffer are vertex-array independent.
+  struct Attribute {
+    unsigned location, buffer;
+    int components;
+  };
+  std::vector<Attribute> attributes_;
+  std::vector<GpuSubmesh> triangle_materials_;                // one per MeshData triangle submesh, empty ones included
+  std::size_t tail_index_offset_ = 0, tail_index_count_ = 0;  // lines and points in the index buffer
+  std::vector<GpuSubmesh> tail_submeshes_;
+  std::vector<Level> levels_;
   std::vector<GlTexture> textures_;  // one per image; empty for an image without pixels
   std::vector<GpuSubmesh> submeshes_;
   unsigned index_type_ = 0;

@@ -28,7 +28,7 @@ Expected<void> MeshRenderer::init() {
   return {};
 }
 
-void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params) const {
+void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params, int level) const {
   if (mesh.empty()) return;
   glUseProgram(program_.id());
   glUniform4fv(u_orientation_, 1, glm::value_ptr(quat_as_xyzw(params.orientation)));
@@ -50,7 +50,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params) const
   glCullFace(GL_BACK);
   glUniform1f(u_point_size_, params.point_size);
   if (mesh.has_points()) glEnable(GL_PROGRAM_POINT_SIZE);
-  glBindVertexArray(mesh.vertex_array());
+  glBindVertexArray(mesh.vertex_array(level));
   auto draw_submesh = [&](const GpuSubmesh& sub) {
     if (sub.double_sided)
       glDisable(GL_CULL_FACE);
@@ -61,7 +61,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params) const
                    reinterpret_cast<const void*>(sub.index_byte_offset));
   };
   blend_order_.clear();
-  const std::vector<GpuSubmesh>& subs = mesh.submeshes();
+  const std::vector<GpuSubmesh>& subs = mesh.submeshes(level);
   for (std::size_t i = 0; i < subs.size(); ++i) {
     if (subs[i].alpha_mode != AlphaMode::blend) {
       draw_submesh(subs[i]);

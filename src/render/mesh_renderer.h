@@ -39,7 +39,8 @@ class MeshRenderer {
   // Draws into the bound framebuffer with depth test on and back faces culled for single-sided materials:
   // OPAQUE and MASK submeshes first, then BLEND ones far to near by their centres, blended over them
   // without writing depth.
-  void draw(const GpuMesh& mesh, const MeshDrawParams& params) const;
+  // `level` > 0 draws a simplified level of the mesh (GpuMesh::add_level), the coarsest past the last.
+  void draw(const GpuMesh& mesh, const MeshDrawParams& params, int level = 0) const;
   const ShaderProgram& program() const { return program_; }
 
  private:

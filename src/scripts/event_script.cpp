@@ -35,6 +35,7 @@ constexpr FieldName k_setting_names[] = {
     {setting_snap_deg, "snap_deg"},
     {setting_frame, "frame"},
     {setting_snap_duration_s, "snap_duration_s"},
+    {setting_interactive_frames, "interactive_frames"},
 };
 
 constexpr const char* k_event_list =
@@ -214,6 +215,7 @@ class LineParser {
         case setting_ball: ok = choice("ball", parse_ball_shape, "circle, ellipse", &s.ball); break;
         case setting_frame: ok = choice("frame", parse_rotation_frame, "world, object", &s.frame); break;
         case setting_spin: ok = boolean("spin", &s.spin); break;
+        case setting_interactive_frames: ok = boolean("interactive_frames", &change->interactive_frames); break;
         case setting_radius_fraction: ok = float_number("radius_fraction", &s.radius_fraction); break;
         case setting_gain: ok = float_number("gain", &s.gain); break;
         case setting_half_life_s: ok = float_number("half_life_s", &s.spin_half_life_s); break;
@@ -476,6 +478,7 @@ void write_settings_fields(JsonWriter& json, const SettingsChange& change) {
       case setting_max_spin_deg_s: json.value_shortest_float(s.max_spin_deg_s); break;
       case setting_snap_deg: json.value_shortest_float(s.snap_deg); break;
       case setting_snap_duration_s: json.value_shortest_float(s.snap_duration_s); break;
+      case setting_interactive_frames: json.value(change.interactive_frames); break;
       default: json.null(); break;
     }
   }

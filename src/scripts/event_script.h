@@ -39,13 +39,17 @@ enum SettingField : unsigned {
   setting_snap_deg = 1u << 9,
   setting_frame = 1u << 10,
   setting_snap_duration_s = 1u << 11,
-  setting_all = (1u << 12) - 1,
+  setting_all = (1u << 12) - 1,  // the trackball's settings
+  // The viewer's, not the trackball's: lighter frames while moving (viewer/frame_quality.h). Only the
+  // window draws interactive frames; a headless replay keeps the value and draws its still picture.
+  setting_interactive_frames = 1u << 12,
 };
 
 // A "set" line changes only the fields it names; the others keep their earlier values.
 struct SettingsChange {
   TrackballSettings values;  // meaningful only for the fields in `fields`
   unsigned fields = 0;
+  bool interactive_frames = true;  // with setting_interactive_frames
 };
 void apply(const SettingsChange& change, TrackballSettings& settings);
 inline SettingsChange change_all(const TrackballSettings& s) { return {s, setting_all}; }

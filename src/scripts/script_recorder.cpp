@@ -48,6 +48,7 @@ void ScriptRecorder::start(glm::ivec2 window_size, const TrackballSettings& sett
   set.settings = ball_follows_model ? without_radius(change_all(settings)) : change_all(settings);
   script_.events.push_back(set);
   last_settings_ = settings;
+  last_interactive_frames_ = true;  // a replay starts with the default
   has_view_ = false;
 }
 
@@ -74,6 +75,17 @@ void ScriptRecorder::record_settings(const TrackballSettings& settings, bool bal
   set.kind = ScriptEvent::Kind::set;
   set.t_s = since_start(t_s);
   set.settings = change;
+  script_.events.push_back(set);
+}
+
+void ScriptRecorder::record_interactive_frames(bool on, double t_s) {
+  if (!recording_ || on == last_interactive_frames_) return;
+  last_interactive_frames_ = on;
+  ScriptEvent set;
+  set.kind = ScriptEvent::Kind::set;
+  set.t_s = since_start(t_s);
+  set.settings.fields = setting_interactive_frames;
+  set.settings.interactive_frames = on;
   script_.events.push_back(set);
 }
 

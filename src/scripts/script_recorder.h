@@ -25,6 +25,8 @@ class ScriptRecorder {
   void record(const InputEvent& event, bool ui_captured);
   // Call once per loop turn: a settings change becomes a "set" line naming the changed fields.
   void record_settings(const TrackballSettings& settings, bool ball_follows_model, double t_s);
+  // Call once per loop turn: a change of the viewer's interactive-frames setting becomes a "set" line.
+  void record_interactive_frames(bool on, double t_s);
   // Call once per loop turn, after the panels placed the viewport: a change becomes a "view" line.
   void record_view(glm::vec4 viewport, const glm::quat& tilt, double t_s);
   // Ends the recording with a "frame" line at t_s (so spins replay to the same moment).
@@ -36,6 +38,7 @@ class ScriptRecorder {
   bool buttons_down_[3] = {false, false, false};
   double start_s_ = 0.0;
   TrackballSettings last_settings_;
+  bool last_interactive_frames_ = true;
   bool has_view_ = false;
   glm::vec4 last_viewport_{0.0f};
   glm::quat last_tilt_{1.0f, 0.0f, 0.0f, 0.0f};

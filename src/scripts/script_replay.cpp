@@ -3,6 +3,8 @@
 namespace qv {
 
 void apply_settings_line(const SettingsChange& change, Viewer& viewer) {
+  if (change.fields & setting_interactive_frames) viewer.settings().interactive_frames = change.interactive_frames;
+  if (!(change.fields & setting_all)) return;
   TrackballSettings s = viewer.trackball().settings();
   apply(change, s);
   // The parser checked the values; a script built in code with bad ones is ignored, not asserted.

@@ -48,7 +48,27 @@ void write_layout(JsonWriter& json, const LayoutReport& layout) {
   json.end_object();
 }
 
-void write_trackball_state(JsonWriter& json, const Trackball& tb, double time_s, const LayoutReport* layout) {
+static void write_times(JsonWriter& json, const char* name, const FrameReport::Times& t, bool with_p95,
+                        const char* unit) {
+  json.key(name).begin_object();
+  json.key("count").value(t.count);
+  json.key(std::string("p50") + unit).value(t.p50_ms);
+  if (with_p95) json.key(std::string("p95") + unit).value(t.p95_ms);
+  json.key(std::string("max") + unit).value(t.max_ms);
+  json.end_object();
+}
+
+static void write_frames(JsonWriter& json, const FrameReport& frames) {
+  json.key("frames").begin_object();
+  json.key("drawn").value(frames.drawn);
+  write_times(json, "interactive", frames.interactive, true, "_ms");
+  write_times(json, "still", frames.still, false, "_ms");
+  write_times(json, "still_after_input_ms", frames.still_after_input, false, "");
+  json.end_object();
+}
+
+void write_trackball_state(JsonWriter& json, const Trackball& tb, double time_s, const LayoutReport* layout,
+                           const FrameReport* frames) {
   const TrackballSettings& s = tb.settings();
   json.begin_object();
   json.key("time_s").value(time_s);
@@ -78,19 +98,21 @@ void write_trackball_state(JsonWriter& json, const Trackball& tb, double time_s,
   json.key("undo_depth").value(static_cast<unsigned long long>(tb.undo_depth()));
   json.key("redo_depth").value(static_cast<unsigned long long>(tb.redo_depth()));
   if (layout) write_layout(json, *layout);
+  if (frames) write_frames(json, *frames);
   json.end_object();
 }
 
-std::string trackball_state_json(const Trackball& trackball, double time_s, const LayoutReport* layout) {
+std::string trackball_state_json(const Trackball& trackball, double time_s, const LayoutReport* layout,
+                                 const FrameReport* frames) {
   JsonWriter json(true);
-  write_trackball_state(json, trackball, time_s, layout);
+  write_trackball_state(json, trackball, time_s, layout, frames);
   return json.str();
 }
 
 Expected<void> write_trackball_state_file(const std::string& path, const Trackball& trackball, double time_s,
-                                          const LayoutReport* layout) {
+                                          const LayoutReport* layout, const FrameReport* frames) {
   // Atomic: an interrupted or failed write leaves the previous STATE.json as it was.
-  return write_file_atomically(path, trackball_state_json(trackball, time_s, layout), "STATE.json");
+  return write_file_atomically(path, trackball_state_json(trackball, time_s, layout, frames), "STATE.json");
 }
 
 }  // namespace qv

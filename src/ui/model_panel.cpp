@@ -2,6 +2,7 @@
 
 #include "ui/number_format.h"
 
+#include <cstdio>
 #include <cstring>
 
 #include <imgui.h>
@@ -34,6 +35,26 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
   ImGui::SameLine();
   changed |= ImGui::RadioButton("flat", &shading, 1);
   if (changed) context.viewer->shading = shading == 0 ? Shading::pbr : Shading::flat;
+  ImGui::Checkbox("lighter frames while moving", &context.viewer->interactive_frames);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "While the model moves: a simplified mesh, no multisampling, then fewer pixels,\n"
+        "as much as this machine needs for 60 frames a second.\n"
+        "The full picture comes back 0.1 s after the motion stops.");
+  if (m.levels_pending) {
+    ImGui::TextDisabled("simplifying the mesh for interaction ...");
+  } else if (!m.level_triangles.empty()) {
+    char line[160] = "moving: ";
+    for (std::size_t i = 0; i < m.level_triangles.size() && i < 4; ++i) {
+      const std::size_t used = std::strlen(line);
+      std::snprintf(line + used, sizeof line - used, "%s%s", i ? " / " : "", grouped(m.level_triangles[i]).c_str());
+    }
+    ImGui::TextDisabled("%s triangles", line);
+  } else if (!m.path.empty() && !m.levels_note.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("moving: the full mesh (%s)", m.levels_note.c_str());
+    ImGui::PopTextWrapPos();
+  }
   if (!m.cameras.empty()) {
     // The framing, then each camera of the file (C steps through them the same way).
     const char* current = m.active_camera < 0 || m.active_camera >= int(m.cameras.size())

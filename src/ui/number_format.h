@@ -7,6 +7,7 @@
 // to zero loses its sign). widest_number() is the longest text a kind can give, for field widths.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace qv {
@@ -39,5 +40,8 @@ void append_number(std::string& out, double x, NumberKind kind);
 // The longest text format_number gives for any value of the kind's range (digits as '8', the widest
 // digit of proportional fonts; ImGui's default font is monospaced).
 const char* widest_number(NumberKind kind);
+
+// A count with thousands separators: 199998 -> "199,998".
+std::string grouped(std::uint64_t count);
 
 }  // namespace qv

@@ -47,6 +47,11 @@ struct ModelInfo {
   std::string status;  // the viewer's last error or notice
   bool loading = false;
   float loading_progress = 0.0f;  // [0, 1]
+  // What interactive frames draw (viewer/frame_quality.h): the simplified levels' triangle counts (none:
+  // the full mesh), whether they are still being built, and why there are none.
+  std::vector<std::uint64_t> level_triangles;
+  bool levels_pending = false;
+  std::string levels_note;
   // The file's cameras the view can look through ("name (perspective)"), in the order C steps through
   // them after the framing; the one in use (-1: the framing).
   std::vector<std::string> cameras;

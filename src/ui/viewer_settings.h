@@ -40,6 +40,9 @@ enum class Shading { pbr, flat };
 
 struct ViewerSettings {
   bool show_overlay = true;  // ball silhouette, Bell's seam, drag arc, constraint axis
+  // While something moves the window draws lighter frames (viewer/frame_quality.h) and the full one when
+  // it rests; off: every frame is the full one.
+  bool interactive_frames = true;
   bool show_panels = true;
   bool show_help = false;
   bool dock_panels = true;         // panels stacked at the left and right edges; off: free, moved by hand

@@ -12,6 +12,7 @@
 #include "ui/axis_demo.h"
 #include "viewer/file_camera.h"
 #include "viewer/overlay_lines.h"
+#include "viewer/scene_key.h"
 
 namespace qv {
 namespace {
@@ -63,6 +64,11 @@ void Viewer::apply_model_result(Expected<LoadedModel> result, const std::string&
 void Viewer::set_model(MeshData mesh,  // NOLINT(performance-unnecessary-value-param)
                        const std::string& path, std::vector<std::string> warnings, ModelSummary summary) {
   if (gl_ready_) gpu_mesh_.upload(mesh);
+  ++mesh_generation_;
+  level_triangles_.clear();
+  levels_note_.clear();
+  interactive_quality_.reset(0, still_samples_);
+  lod_builder_.cancel();
   bounds_ = mesh.bounds;
   pivot_ = bounds_.center;
   settings_.axis_demo.point = bounds_.center;
@@ -72,6 +78,42 @@ void Viewer::set_model(MeshData mesh,  // NOLINT(performance-unnecessary-value-p
   camera_state_.file_camera = -1;  // a new file: its own cameras, from the framing
   set_status(warnings_.empty() ? "" : std::to_string(warnings_.size()) + " warning(s) while loading " + path);
   dirty_ = true;
+  // The worker takes the CPU copy; it is freed when the levels are built.
+  if (gl_ready_ && builds_levels_) lod_builder_.start(std::make_shared<const MeshData>(std::move(mesh)));
+}
+
+void Viewer::apply_levels(LodSet levels) {
+  for (const LodLevel& level : levels.levels) gpu_mesh_.add_level(level.indices, level.submeshes);
+  level_triangles_.clear();
+  for (int i = 1; i <= gpu_mesh_.level_count(); ++i) level_triangles_.push_back(gpu_mesh_.triangle_count(i));
+  levels_note_ = levels.note;
+  ++mesh_generation_;
+  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_);
+  dirty_ = true;  // the panels show the levels
+}
+
+void Viewer::wait_for_levels() {
+  if (std::optional<LodSet> levels = lod_builder_.wait()) apply_levels(std::move(*levels));
+}
+
+void Viewer::set_still_samples(int samples) {
+  still_samples_ = samples > 1 ? samples : 0;
+  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_);
+  if (!automatic_quality_) quality_ = interactive_quality_.still();
+}
+
+bool Viewer::in_motion(double t_s) const {
+  if (trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
+      (settings_.axis_demo.enabled && settings_.axis_demo.animate))
+    return true;
+  return t_s - last_motion_s_ < still_delay_s;
+}
+
+double Viewer::still_frame_at_s() const {
+  if (!shown_interactive_ || trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
+      last_motion_s_ < 0.0)
+    return -1.0;
+  return last_motion_s_ + still_delay_s;
 }
 
 void Viewer::set_status(const std::string& text) {
@@ -167,6 +209,12 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
     }
   }
   const bool changed = dirty_;
+  // A change by the pointer or the wheel keeps the frames interactive for still_delay_s; a release ends
+  // the motion at once (a flick's spin keeps it going by itself).
+  if (changed && (e.type == T::move || e.type == T::scroll) &&
+      (trackball_.dragging() || panning_ || e.type == T::scroll))
+    last_motion_s_ = e.time_s;
+  if (e.type == T::release) last_motion_s_ = -1e9;
   dirty_ = dirty_ || was_dirty;
   return changed;
 }
@@ -275,6 +323,7 @@ const CameraSummary* Viewer::active_file_camera() const {
 void Viewer::advance(double t_s) {
   now_s_ = std::max(now_s_, t_s);
   if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
+  if (std::optional<LodSet> levels = lod_builder_.poll()) apply_levels(std::move(*levels));
   if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > status_lifetime_s) set_status("");
 
   if (!flash_.empty() && now_s_ - flash_since_s_ > flash_lifetime_s) {
@@ -297,6 +346,9 @@ void Viewer::advance(double t_s) {
     axis_demo_last_s_ = -1.0;
   }
   last_time_s_ = t_s;
+  if (automatic_quality_)
+    quality_ = settings_.interactive_frames && in_motion(t_s) ? interactive_quality_.interactive()
+                                                              : interactive_quality_.still();
 }
 
 // The viewport in framebuffer pixels, GL's origin (bottom-left), rounded outwards to whole pixels.
@@ -313,19 +365,19 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
   const glm::ivec2 window_size = window_size_;
   dirty_ = false;
   animation_requested_ = false;  // the panels ask again after this frame if they still animate
+  scene_drawn_ = false;
   if (!gl_ready_ || framebuffer_size.x <= 0 || framebuffer_size.y <= 0) return;  // minimised: nothing to draw
   const AxisDemoSettings& demo = settings_.axis_demo;
 
-  begin_frame(framebuffer_size, settings_.background);
+  // A pick reads the depth of the picture the user clicked on: drawn whole, at full size.
+  FrameQuality quality = quality_;
+  if (pick_pending_) quality = FrameQuality{};
+  const float scale = std::clamp(quality.scale, InteractiveQuality::kMinScale, 1.0f);
+  const glm::ivec2 layer_size =
+      scale < 1.0f ? glm::max(glm::ivec2(glm::ceil(glm::vec2(framebuffer_size) * scale)), glm::ivec2(1))
+                   : framebuffer_size;
   const ScreenRect view = viewport();
-  const PixelRect view_px = framebuffer_rect(view, window_size, framebuffer_size);
-  // A window of a pixel or two (or a viewport the panels squeezed to nothing) shows only the background.
-  if (view_px.w < 2 || view_px.h < 2 || window_size.x < 2 || window_size.y < 2) {
-    pick_pending_ = false;
-    world_lines_.clear();
-    return;
-  }
-  set_draw_region(view_px);
+  const PixelRect view_px = framebuffer_rect(view, window_size, layer_size);
 
   glm::quat q = trackball_.orientation();
   // The camera's axes in world: the tilt undone, or the file camera's node rotation.
@@ -359,9 +411,63 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
   params.pbr = settings_.shading == Shading::pbr;
   // The rig and the environment are fixed to the camera; in orbit mode its axes turn by q^-1 as well.
   params.rig_to_world = glm::mat3_cast(settings_.orbit_camera ? glm::conjugate(q) * camera_axes : camera_axes);
-  glm::mat4 view_projection = params.projection * params.view;
-  if (!hide_model_) mesh_renderer_.draw(gpu_mesh_, params);
-  if (pick_pending_) resolve_pick(view_px, window_size, framebuffer_size, view_projection);
+
+  // The axis lives in the frame the model is drawn in (the orbit included); the panels' lines are in the
+  // scene as seen with the object turned (gimbal rings follow the orientation, not the camera).
+  axis_lines_.clear();
+  if (demo.enabled && demo.draw_axis && glm::length(demo.direction) > 1e-6f) {
+    glm::vec3 d = glm::normalize(demo.direction) * std::max(bounds_.radius, 1e-3f) * 1.6f;
+    axis_lines_.segment(demo.point - d, demo.point + d, {1.0f, 0.85f, 0.2f, 1.0f});
+  }
+  screen_lines_.clear();
+  if (settings_.show_overlay) build_overlay_lines(trackball_, screen_lines_);
+
+  // Everything the draw calls below depend on.
+  SceneKey key;
+  key.add(layer_size).add(framebuffer_size).add(window_size).add(view_px.x).add(view_px.y).add(view_px.w);
+  key.add(view_px.h).add(quality.lod_level).add(quality.samples).add(scale).add(mesh_generation_);
+  key.add(settings_.background).add(int(hide_model_)).add(int(settings_.show_overlay)).add(view);
+  key.add(params.orientation).add(params.pivot).add(params.axis_rotation).add(params.axis_pivot);
+  key.add(int(params.axis_as_matrix)).add(params.axis_matrix).add(params.view).add(params.projection);
+  key.add(params.eye_world).add(params.light_dir_world).add(int(params.pbr)).add(params.rig_to_world);
+  key.add(camera_view_.view).add(camera_view_.eye).add(camera_state_.tilt);
+  key.add_all(ghosts_).add_all(rings_).add_all(axis_lines_.vertices).add_all(world_lines_.vertices);
+  key.add_all(screen_lines_.vertices);
+  if (pick_pending_ || !scene_layer_.valid() || key.value() != scene_key_) {
+    // Lines keep their width on screen when the scene is drawn smaller and stretched.
+    draw_scene(view_px, layer_size, params, scale);
+    scene_key_ = key.value();
+    scene_drawn_ = true;
+    ++scene_draws_;
+  }
+  world_lines_.clear();
+  // A layer shown again has the picture this quality draws (the key holds it).
+  shown_interactive_ = quality.interactive;
+  scene_layer_.present(framebuffer_size);
+}
+
+void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params,
+                        float line_scale) {
+  const FrameQuality quality = pick_pending_ ? FrameQuality{} : quality_;
+  scene_layer_.begin(layer_size, quality.samples);
+  begin_frame(layer_size, settings_.background);
+  // A window of a pixel or two (or a viewport the panels squeezed to nothing) shows only the background.
+  const ScreenRect view = viewport();
+  if (view_px.w < 2 || view_px.h < 2 || window_size_.x < 2 || window_size_.y < 2) {
+    pick_pending_ = false;
+    scene_layer_.end();
+    return;
+  }
+  set_draw_region(view_px);
+  const glm::mat4 view_projection = params.projection * params.view;
+  if (!hide_model_) mesh_renderer_.draw(gpu_mesh_, params, quality.lod_level);
+  if (pick_pending_) {
+    resolve_pick(view_px, window_size_, layer_size, view_projection);
+    dirty_ = true;  // the next frame draws the still picture again, multisampled if it was
+  }
+  const CameraSummary* file_camera = active_file_camera();
+  const glm::quat camera_axes =
+      file_camera ? glm::normalize(glm::quat(file_camera->rotation)) : glm::conjugate(camera_state_.tilt);
   for (const GhostCopy& ghost : ghosts_) {
     // Ghosts show absolute orientations, so they are drawn as in rotate-object mode whatever the camera
     // does: turned about the pivot, shrunk about it, then moved by the offset.
@@ -372,24 +478,16 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
     g.view = camera_view_.view * glm::translate(glm::mat4(1.0f), pivot_ + ghost.offset) *
              glm::scale(glm::mat4(1.0f), glm::vec3(ghost.scale)) * glm::translate(glm::mat4(1.0f), -pivot_);
     g.eye_world = camera_view_.eye;
-    g.light_dir_world = light_world;
+    g.light_dir_world = camera_axes * kLightFromCamera;
     g.rig_to_world = glm::mat3_cast(camera_axes);
-    mesh_renderer_.draw(gpu_mesh_, g);
+    mesh_renderer_.draw(gpu_mesh_, g, quality.lod_level);
   }
   draw_rings(params);
-
-  // The axis lives in the frame the model is drawn in (the orbit included); the panels' lines are in the
-  // scene as seen with the object turned (gimbal rings follow the orientation, not the camera).
-  axis_lines_.clear();
-  if (demo.enabled && demo.draw_axis && glm::length(demo.direction) > 1e-6f) {
-    glm::vec3 d = glm::normalize(demo.direction) * std::max(bounds_.radius, 1e-3f) * 1.6f;
-    axis_lines_.segment(demo.point - d, demo.point + d, {1.0f, 0.85f, 0.2f, 1.0f});
-  }
-  line_renderer_.draw(axis_lines_, view_projection, false, 2.0f);
-  line_renderer_.draw(world_lines_, camera_view_.projection * camera_view_.view, false, 2.0f);
-  world_lines_.clear();
-  if (settings_.show_overlay) draw_overlay(view);
-  reset_draw_region(framebuffer_size);
+  line_renderer_.draw(axis_lines_, view_projection, false, 2.0f * line_scale);
+  line_renderer_.draw(world_lines_, camera_view_.projection * camera_view_.view, false, 2.0f * line_scale);
+  if (settings_.show_overlay) draw_overlay(view, line_scale);
+  reset_draw_region(layer_size);
+  scene_layer_.end();
 }
 
 void Viewer::draw_rings(const MeshDrawParams& base) {
@@ -422,12 +520,12 @@ void Viewer::draw_rings(const MeshDrawParams& base) {
   }
 }
 
-void Viewer::draw_overlay(const ScreenRect& view) {
-  // The overlay is in window units; the GL viewport is the 3D viewport, so the projection spans it.
-  build_overlay_lines(trackball_, screen_lines_);
+void Viewer::draw_overlay(const ScreenRect& view, float line_scale) {
+  // The overlay is in window units (screen_lines_, built in draw()); the GL viewport is the 3D viewport,
+  // so the projection spans it.
   glm::mat4 to_clip =
       glm::ortho(view.x, view.x + std::max(view.w, 1.0f), view.y + std::max(view.h, 1.0f), view.y, -1.0f, 1.0f);
-  line_renderer_.draw(screen_lines_, to_clip, false, 1.5f);
+  line_renderer_.draw(screen_lines_, to_clip, false, 1.5f * line_scale);
 }
 
 void Viewer::set_flash(const std::string& text) {

@@ -20,13 +20,16 @@
 #include "render/gpu_mesh.h"
 #include "render/line_renderer.h"
 #include "render/mesh_renderer.h"
+#include "render/scene_layer.h"
 #include "trackball/trackball.h"
 #include "ui/panel_context.h"
 #include "ui/panel_state.h"
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
 #include "viewer/camera.h"
+#include "viewer/frame_quality.h"
 #include "viewer/key_bindings.h"
+#include "viewer/lod_builder.h"
 #include "viewer/model_loader.h"
 
 namespace qv {
@@ -105,8 +108,39 @@ class Viewer {
   CameraView camera_for(const ScreenRect& viewport) const { return frame_camera(bounds_, camera_state_, viewport); }
   // Advances time to t_s (loading, camera, ball, spin, snap, animations, status expiry) without drawing.
   void advance(double t_s);
-  // Draws the current state into the bound framebuffer of framebuffer_size pixels.
+  // Draws the current state into the bound framebuffer of framebuffer_size pixels: the scene into its
+  // layer at the frame's quality (unless nothing it shows changed since the last draw), then the layer
+  // over the framebuffer.
   void draw(glm::ivec2 framebuffer_size);
+  // --- Interactive and still frames (frame_quality.h) ---
+  // With automatic quality (the window) advance() picks each frame's: interactive while something moves
+  // and the setting is on, else still. Without (headless) the frame draws what set_frame_quality says.
+  void set_automatic_quality(bool automatic) { automatic_quality_ = automatic; }
+  void set_frame_quality(const FrameQuality& quality) { quality_ = quality; }
+  const FrameQuality& frame_quality() const { return quality_; }
+  // The window's still frames are multisampled (4); headless pictures are not.
+  void set_still_samples(int samples);
+  InteractiveQuality& interactive_quality() { return interactive_quality_; }
+  // How long the picture must rest before the still frame replaces the interactive one.
+  static constexpr double still_delay_s = 0.1;
+  // Something moves: a drag or pan whose last change is younger than still_delay_s, a wheel zoom as
+  // young, a spin, a snap, an animation.
+  bool in_motion(double t_s) const;
+  // The picture on screen is an interactive frame and nothing moves any more: the still frame is due.
+  bool still_frame_due(double t_s) const { return shown_interactive_ && !in_motion(t_s); }
+  // When the still frame falls due if nothing happens before (< 0: it does not wait on time).
+  double still_frame_at_s() const;
+  // The last draw drew the scene (false: it showed the layer of the frame before again).
+  bool scene_drawn() const { return scene_drawn_; }
+  long long scene_draws() const { return scene_draws_; }
+  // Simplified levels for interaction: built on a worker after set_model when set_builds_levels(true)
+  // (the window; headless stills need none); wait_for_levels() blocks until they are there.
+  void set_builds_levels(bool builds) { builds_levels_ = builds; }
+  void wait_for_levels();
+  bool levels_pending() const { return lod_builder_.busy(); }
+  // What interaction draws, for the panel and `info`: the levels' triangle counts and a note.
+  const std::vector<std::size_t>& level_triangles() const { return level_triangles_; }
+  const std::string& levels_note() const { return levels_note_; }
   // advance() then draw(): one frame of the window or of a headless picture.
   void frame(double t_s, glm::ivec2 window_size, glm::ivec2 framebuffer_size);
   // True while something moves by itself (spin, snap, animation, loading, a pending pick): the host must
@@ -160,7 +194,9 @@ class Viewer {
  private:
   void apply_model_result(Expected<LoadedModel> result, const std::string& path);
   void update_trackball_geometry(const ScreenRect& viewport);
-  void draw_overlay(const ScreenRect& viewport);
+  void draw_overlay(const ScreenRect& viewport, float line_scale);
+  void draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params, float line_scale);
+  void apply_levels(LodSet levels);
   void draw_rings(const MeshDrawParams& base);
   void set_flash(const std::string& text);
   static const char* flash_name(ViewerAction action);  // what a toggle's message calls its setting
@@ -179,7 +215,22 @@ class Viewer {
   MeshRenderer mesh_renderer_;
   LineRenderer line_renderer_;
   GpuMesh gpu_mesh_;
+  long long mesh_generation_ = 0;  // counts uploads and added levels: part of the scene's key
   ModelLoader loader_;
+  LodBuilder lod_builder_;
+  bool builds_levels_ = false;
+  std::vector<std::size_t> level_triangles_;
+  std::string levels_note_;
+  SceneLayer scene_layer_;
+  std::uint64_t scene_key_ = 0;
+  bool scene_drawn_ = false;
+  long long scene_draws_ = 0;
+  FrameQuality quality_;
+  InteractiveQuality interactive_quality_;
+  int still_samples_ = 0;
+  bool automatic_quality_ = false;
+  bool shown_interactive_ = false;  // the last frame drawn was an interactive one
+  double last_motion_s_ = -1e9;     // the last drag, pan or zoom change
   LineBatch world_lines_;
   LineBatch axis_lines_;
   LineBatch screen_lines_;

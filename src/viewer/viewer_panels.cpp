@@ -184,6 +184,9 @@ void fill_panel_context(Viewer& viewer, float dt_s, PanelContext& c) {
   m.center = bounds.center;
   m.radius = bounds.radius > 0.0f ? bounds.radius : 1.0f;
   m.warnings = viewer.model_warnings();
+  m.level_triangles.assign(viewer.level_triangles().begin(), viewer.level_triangles().end());
+  m.levels_pending = viewer.levels_pending();
+  m.levels_note = viewer.levels_note();
   // The placed cameras in file order; the index in this list is what the panel hands back. Their labels
   // are made when the model changes, not every frame (a steady frame allocates nothing).
   const bool new_cameras = m.cameras_path != m.path || m.cameras_in_file != summary.cameras.size();

@@ -20,6 +20,7 @@
 #include <map>
 #include <memory>
 #include <new>
+#include <optional>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -149,7 +150,10 @@ void report(benchmark::State& state, long allocations) {
 
 class FrameScene {
  public:
-  explicit FrameScene(std::size_t triangles, bool panels) : mesh_(sphere(triangles)) {
+  // quality: what the viewer draws (a still frame by default; interactive frames build the levels first).
+  explicit FrameScene(std::size_t triangles, bool panels, std::optional<qv::FrameQuality> quality = std::nullopt,
+                      int still_samples = 0)
+      : mesh_(sphere(triangles)) {
     for (const qv::Expected<void>& ready : {renderer_.init(), viewer_.init_gl()}) {
       if (!ready) {
         error_ = ready.error().message;
@@ -158,7 +162,13 @@ class FrameScene {
     }
     gpu_.upload(mesh_);
     qv::MeshData copy = mesh_;
+    viewer_.set_builds_levels(quality && quality->interactive);
     viewer_.set_model(std::move(copy), "sphere.glb");
+    viewer_.set_still_samples(still_samples);
+    if (quality) {
+      viewer_.wait_for_levels();
+      viewer_.set_frame_quality(quality->interactive ? viewer_.interactive_quality().coarsest() : *quality);
+    }
     viewer_.settings().show_panels = panels;
     if (const qv::Expected<void> ready = ui_.init(host().window ? host().window.get() : nullptr, ""); !ready) {
       error_ = ready.error().message;
@@ -171,6 +181,8 @@ class FrameScene {
     params_.projection = camera.projection;
     params_.eye_world = camera.eye;
     params_.light_dir_world = glm::normalize(glm::vec3(-0.45f, 0.65f, 0.6f));
+    // One frame first: the trackball learns the viewport and its ball there, so the press starts a drag.
+    viewer_.frame(0.0, kSize, kSize);
     viewer_.handle(pointer_event(qv::InputEvent::Type::press, drag_point(0), 0.0));
     // A few frames of each, so shader variants are compiled, ImGui's layout has settled and every buffer
     // has reached its size before anything is timed or counted.
@@ -181,6 +193,7 @@ class FrameScene {
     ready_ = true;
   }
   bool ready() const { return ready_; }
+  long long scene_draws() const { return viewer_.scene_draws(); }
   const std::string& error() const { return error_; }
 
   // glClear + MeshRenderer::draw of the GpuMesh, turning about +y, nothing else.
@@ -204,6 +217,34 @@ class FrameScene {
     viewer_.frame(t_s_, kSize, kSize);
     ui_.draw();
     host().end_frame();
+  }
+  // The same frame with the GL work finished after each stage, for the time each takes.
+  struct Stages {
+    double input_and_panels_ms = 0, scene_ms = 0, panels_draw_ms = 0, swap_ms = 0;
+  };
+  void staged_frame(Stages& out) {
+    auto t0 = std::chrono::steady_clock::now();
+    host().poll();
+    t_s_ += 1.0 / 60.0;
+    viewer_.handle(pointer_event(qv::InputEvent::Type::move, drag_point(++drag_i_), t_s_));
+    ui_.begin_frame(kSize, glm::vec2(1.0f), 1.0f / 60.0f);
+    requests_.clear();
+    qv::draw_viewer_panels(viewer_, 1.0f / 60.0f, t_s_, requests_);
+    ui_.end_frame();
+    auto t1 = std::chrono::steady_clock::now();
+    viewer_.frame(t_s_, kSize, kSize);
+    qv::finish_frame();
+    auto t2 = std::chrono::steady_clock::now();
+    ui_.draw();
+    qv::finish_frame();
+    auto t3 = std::chrono::steady_clock::now();
+    host().end_frame();
+    auto t4 = std::chrono::steady_clock::now();
+    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    out.input_and_panels_ms += ms(t0, t1);
+    out.scene_ms += ms(t1, t2);
+    out.panels_draw_ms += ms(t2, t3);
+    out.swap_ms += ms(t3, t4);
   }
 
  private:
@@ -242,6 +283,31 @@ void frames(benchmark::State& state, bool panels) {
   report(state, g_allocations.load() - before);
 }
 void BM_ViewerFrame(benchmark::State& state) { frames(state, false); }
+
+// The window's frames with the interactive path: the coarsest interactive frame (simplified mesh, no
+// multisampling, half resolution) and the multisampled still frame, panels shown, each stage finished
+// before the next is timed.
+void staged(benchmark::State& state, std::optional<qv::FrameQuality> quality, int still_samples) {
+  FrameScene scene(static_cast<std::size_t>(state.range(0)), true, quality, still_samples);
+  if (!scene.ready()) return state.SkipWithError(scene.error().c_str());
+  FrameScene::Stages stages;
+  const long long draws_before = scene.scene_draws();
+  const long before = g_allocations.load();
+  for (auto _ : state) scene.staged_frame(stages);
+  report(state, g_allocations.load() - before);
+  const double n = static_cast<double>(state.iterations());
+  state.counters["input_panels_ms"] = stages.input_and_panels_ms / n;
+  state.counters["scene_ms"] = stages.scene_ms / n;
+  state.counters["panels_draw_ms"] = stages.panels_draw_ms / n;
+  state.counters["swap_ms"] = stages.swap_ms / n;
+  state.counters["scene_draws_per_frame"] = static_cast<double>(scene.scene_draws() - draws_before) / n;
+}
+void BM_CoarsestInteractiveFrame(benchmark::State& state) {
+  qv::FrameQuality interactive;
+  interactive.interactive = true;
+  staged(state, interactive, 4);
+}
+void BM_StillFrameMsaa4(benchmark::State& state) { staged(state, qv::FrameQuality{0, 4, 1.0f, false}, 4); }
 void BM_InteractiveFrame(benchmark::State& state) { frames(state, true); }
 
 // The ratio the target is about, robust to a busy machine: bare and interactive frames alternate, so
@@ -279,7 +345,9 @@ int main(int argc, char** argv) {
   for (auto* bench : {benchmark::RegisterBenchmark("BM_BareDraw", BM_BareDraw),
                       benchmark::RegisterBenchmark("BM_ViewerFrame", BM_ViewerFrame),
                       benchmark::RegisterBenchmark("BM_InteractiveFrame", BM_InteractiveFrame),
-                      benchmark::RegisterBenchmark("BM_InteractiveVsBare", BM_InteractiveVsBare)}) {
+                      benchmark::RegisterBenchmark("BM_InteractiveVsBare", BM_InteractiveVsBare),
+                      benchmark::RegisterBenchmark("BM_CoarsestInteractiveFrame", BM_CoarsestInteractiveFrame),
+                      benchmark::RegisterBenchmark("BM_StillFrameMsaa4", BM_StillFrameMsaa4)}) {
     bench->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
   }
   benchmark::RunSpecifiedBenchmarks();

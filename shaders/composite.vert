@@ -1,0 +1,7 @@
+#version 330 core
+// composite.vert: one triangle covering the viewport (from gl_VertexID, no buffers); the scissor box picks
+// the rectangle that is copied.
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}

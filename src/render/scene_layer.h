@@ -1,0 +1,44 @@
+// scene_layer.h: the 3D view drawn once into an offscreen colour buffer and copied to the screen as often
+// as needed. A frame whose scene did not change (a hover over a panel, the trailing frame Mesa's X
+// swap needs) copies the layer again instead of drawing the model again. The still frame is drawn at full
+// size, multisampled when asked, and resolved into the layer; an interactive frame is drawn smaller and
+// stretched with linear filtering when copied.
+#pragma once
+
+#include <glm/vec2.hpp>
+
+#include "render/gl_object.h"
+
+namespace qv {
+
+class SceneLayer {
+ public:
+  // Binds a framebuffer of `size` pixels (colour and depth) to draw the scene into, multisampled when
+  // samples > 1 (the driver may round samples up). The caller then clears and draws as into any framebuffer.
+  void begin(glm::ivec2 size, int samples);
+  // Resolves the multisampled drawing into the layer and binds the framebuffer that was bound before begin.
+  void end();
+  // Copies the layer over the whole bound framebuffer of output_size pixels (scissor off), stretched with
+  // linear filtering when the layer is smaller. Does nothing before the first begin/end.
+  void present(glm::ivec2 output_size) const;
+  bool valid() const { return valid_; }
+  glm::ivec2 size() const { return size_; }
+  int samples() const { return samples_; }
+  // Drops the contents (a new context state, a resize): the next frame must draw the scene.
+  void invalidate() { valid_ = false; }
+
+ private:
+  void allocate(glm::ivec2 size, int samples);
+
+  GlFramebuffer layer_fbo_;
+  GlRenderbuffer layer_color_, layer_depth_;
+  GlFramebuffer msaa_fbo_;
+  GlRenderbuffer msaa_color_, msaa_depth_;
+  glm::ivec2 size_{0};
+  int samples_ = 0;
+  int previous_draw_fbo_ = 0;
+  int previous_read_fbo_ = 0;
+  bool valid_ = false;
+};
+
+}  // namespace qv
