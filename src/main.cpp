@@ -83,8 +83,8 @@ int run_window(int argc, char** argv) {
     if (!session.needs_frame()) continue;
     session.run_panels();
     viewer.frame(window->time_s(), window->window_size(), window->framebuffer_size());
-    session.after_view();  // a screenshot without the panels is taken here
-    ui.draw();
+    session.after_view();         // a screenshot without the panels is taken here
+    ui.draw(viewer.repainted());  // the panels over what the frame repainted
     session.after_frame();
     window->swap_buffers();
     session.end_frame();

@@ -80,11 +80,20 @@ void ImGuiLayer::begin_frame(glm::ivec2 window_size, glm::vec2 framebuffer_scale
 
 void ImGuiLayer::discard_frame() { ImGui::EndFrame(); }
 
-void ImGuiLayer::end_frame() { ImGui::Render(); }
+void ImGuiLayer::end_frame() {
+  ImGui::Render();
+  ImDrawData* data = ImGui::GetDrawData();
+  const glm::ivec2 size(static_cast<int>(data->DisplaySize.x * data->FramebufferScale.x),
+                        static_cast<int>(data->DisplaySize.y * data->FramebufferScale.y));
+  everything_.assign(1, PixelRect{0, 0, size.x, size.y});
+  if (cached_) cache_.update(data);
+}
 
-void ImGuiLayer::draw() {
+void ImGuiLayer::draw() { draw(everything_); }
+
+void ImGuiLayer::draw(const std::vector<PixelRect>& regions) {
   if (cached_)
-    cache_.draw(ImGui::GetDrawData());
+    cache_.composite(regions);
   else
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

@@ -34,11 +34,16 @@ class ImGuiLayer {
   void begin_frame(glm::ivec2 window_size, glm::vec2 framebuffer_scale, float dt_s);
   // Ends the frame's UI pass without drawing it (a second pass follows in the same frame).
   void discard_frame();
-  // Ends the frame's UI pass; draw() then renders it over the bound framebuffer.
+  // Ends the frame's UI pass and redraws the windows that changed into the panel layer (panel_cache.h);
+  // draw() then lays them over the bound framebuffer.
   void end_frame();
-  // Draws the panels over the bound framebuffer: through the cached layer (panel_cache.h) unless
-  // set_cached(false), which draws ImGui's lists straight (for comparison).
+  // Where the panels changed this frame (for Viewer::set_framebuffer_kept); everything when uncached.
+  const std::vector<PixelRect>& damage() const { return cached_ ? cache_.damage() : everything_; }
+  // The panels over the bound framebuffer, everywhere.
   void draw();
+  // ... or only inside `regions` (disjoint): where the frame was repainted (Viewer::repainted).
+  void draw(const std::vector<PixelRect>& regions);
+  // Off: ImGui's lists are drawn straight every frame (for comparison); on by default.
   void set_cached(bool cached) { cached_ = cached; }
   const PanelCache& cache() const { return cache_; }
   void end_frame_and_draw() {
@@ -53,6 +58,7 @@ class ImGuiLayer {
   bool ready_ = false;
   bool cached_ = true;
   PanelCache cache_;
+  std::vector<PixelRect> everything_;
   bool has_platform_ = false;
   std::string ini_path_;
 };

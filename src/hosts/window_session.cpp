@@ -88,8 +88,8 @@ bool WindowSession::needs_frame() {
   recorder_.record_interactive_frames(viewer_.settings().interactive_frames, now);
   quitting_ = quitting_ || window_.should_close() || (options_.exit_after_s > 0.0 && now >= options_.exit_after_s);
   // The window system lost the picture (mapped, uncovered): draw it again.
-  const bool exposed = window_.take_refresh_request();
-  return viewer_.needs_redraw() || ui_involved_ || quitting_ || exposed || settle_frames_ > 0 || trailing_frame_ ||
+  exposed_ = window_.take_refresh_request();
+  return viewer_.needs_redraw() || ui_involved_ || quitting_ || exposed_ || settle_frames_ > 0 || trailing_frame_ ||
          viewer_.still_frame_due(now);
 }
 
@@ -107,6 +107,9 @@ void WindowSession::run_panels() {
   // Always one ImGui pass, even with the panels hidden: ImGui keeps its input state current.
   run_panel_pass(viewer_, dt, now, panel_hooks_, panel_requests_);
   ui_.end_frame();
+  // The back buffer still holds the last frame (Mesa's software rasteriser under X, most drivers): the
+  // frame repaints only what changed in the scene and the panels.
+  viewer_.set_framebuffer_kept(kept_check_.before_frame(window_.back_buffer_age(), fb_size, exposed_), ui_.damage());
   // The panels placed the viewport (and the ball with it): a recording keeps it for the replay.
   const ScreenRect view = viewer_.viewport();
   recorder_.record_view({view.x, view.y, view.w, view.h}, viewer_.view_tilt(), now);
@@ -114,11 +117,15 @@ void WindowSession::run_panels() {
 
 void WindowSession::after_view() {
   requests_ = viewer_.take_requests();
-  if (requests_.screenshot && !requests_.screenshot_with_panels) save_screenshot(timestamped_name("quatview-"));
+  if (requests_.screenshot && !requests_.screenshot_with_panels) {
+    viewer_.repaint_all(window_.framebuffer_size());  // the last frame's panels go too
+    save_screenshot(timestamped_name("quatview-"));
+  }
 }
 
 void WindowSession::after_frame() {
   const double now = window_.time_s();
+  kept_check_.before_swap(window_.framebuffer_size());
   if (requests_.toggle_recording) toggle_recording(now);
   if (requests_.screenshot && requests_.screenshot_with_panels) save_screenshot(timestamped_name("quatview-"));
   if (quitting_ && !options_.screenshot_on_exit.empty()) save_screenshot(options_.screenshot_on_exit);

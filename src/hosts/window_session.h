@@ -12,6 +12,7 @@
 
 #include "hosts/frame_stats.h"
 #include "hosts/imgui_layer.h"
+#include "hosts/kept_buffer_check.h"
 #include "input/input_event.h"
 #include "platform/glfw_window.h"
 #include "scripts/script_recorder.h"
@@ -86,6 +87,8 @@ class WindowSession {
   double last_input_s_ = -1.0;       // the last pointer, wheel or key event
   bool motion_since_still_ = false;  // interactive frames were drawn since the last still one
   FrameStats stats_;
+  KeptBufferCheck kept_check_;
+  bool exposed_ = false;        // the window system asked for the picture again this turn
   double last_frame_s_ = -1.0;  // host time of the last drawn frame; < 0 before the first
   std::string title_model_;
   HostRequests requests_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "platform/back_buffer_age.h"
 #include "render/gl_loader.h"
 // GLFW must not pull in the system GL header: GL is render's.
 #define GLFW_INCLUDE_NONE
@@ -197,6 +198,8 @@ bool GlfwWindow::take_refresh_request() {
   return requested;
 }
 void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+int GlfwWindow::back_buffer_age() const { return qv::back_buffer_age(window_); }
+
 void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
 void GlfwWindow::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 double GlfwWindow::time_s() const { return glfwGetTime(); }

@@ -40,6 +40,8 @@ class GlfwWindow {
   bool take_refresh_request();
   void request_close();
   void swap_buffers();
+  // How many frames old the back buffer is now (platform/back_buffer_age.h): 1 = it holds the last frame.
+  int back_buffer_age() const;
   void set_title(const std::string& title);
 
   glm::ivec2 window_size() const;       // window units: input coordinates

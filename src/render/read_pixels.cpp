@@ -21,4 +21,12 @@ void read_framebuffer_rgba(int width, int height, std::vector<std::uint8_t>& out
                      out.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row));
 }
 
+std::uint32_t read_pixel_rgba(int x, int y) {
+  std::uint8_t rgba[4] = {0, 0, 0, 0};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  return std::uint32_t(rgba[0]) | std::uint32_t(rgba[1]) << 8 | std::uint32_t(rgba[2]) << 16 |
+         std::uint32_t(rgba[3]) << 24;
+}
+
 }  // namespace qv

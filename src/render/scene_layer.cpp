@@ -1,5 +1,7 @@
 #include "render/scene_layer.h"
 
+#include <cmath>
+
 #include <glad/gl.h>
 
 #include "render/gl_errors.h"
@@ -67,15 +69,22 @@ void SceneLayer::end() {
   check_gl_errors("after drawing the scene layer");
 }
 
-void SceneLayer::present(glm::ivec2 output_size) const {
-  if (!valid_ || output_size.x <= 0 || output_size.y <= 0) return;
+void SceneLayer::present(glm::ivec2 output_size, const PixelRect& region) const {
+  if (!valid_ || output_size.x <= 0 || output_size.y <= 0 || region.w <= 0 || region.h <= 0) return;
   GLint read_fbo = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fbo);
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, layer_fbo_.get());
-  const bool same = size_ == output_size;
-  glBlitFramebuffer(0, 0, size_.x, size_.y, 0, 0, output_size.x, output_size.y, GL_COLOR_BUFFER_BIT,
-                    same ? GL_NEAREST : GL_LINEAR);
+  if (size_ == output_size) {
+    glBlitFramebuffer(region.x, region.y, region.x + region.w, region.y + region.h, region.x, region.y,
+                      region.x + region.w, region.y + region.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  } else {
+    // The layer's texels behind the region (fractional edges are fine for a linear stretch).
+    const float sx = float(size_.x) / float(output_size.x), sy = float(size_.y) / float(output_size.y);
+    glBlitFramebuffer(int(std::floor(region.x * sx)), int(std::floor(region.y * sy)),
+                      int(std::ceil((region.x + region.w) * sx)), int(std::ceil((region.y + region.h) * sy)), region.x,
+                      region.y, region.x + region.w, region.y + region.h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fbo));
 }
 

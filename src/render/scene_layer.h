@@ -7,6 +7,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "render/draw_region.h"
 #include "render/gl_object.h"
 
 namespace qv {
@@ -18,9 +19,10 @@ class SceneLayer {
   void begin(glm::ivec2 size, int samples);
   // Resolves the multisampled drawing into the layer and binds the framebuffer that was bound before begin.
   void end();
-  // Copies the layer over the whole bound framebuffer of output_size pixels (scissor off), stretched with
-  // linear filtering when the layer is smaller. Does nothing before the first begin/end.
-  void present(glm::ivec2 output_size) const;
+  // Copies the part of the layer that lands on `region` of the bound framebuffer of output_size pixels
+  // (the layer spans the whole framebuffer; scissor off), stretched with linear filtering when the layer
+  // is smaller. Does nothing before the first begin/end.
+  void present(glm::ivec2 output_size, const PixelRect& region) const;
   bool valid() const { return valid_; }
   glm::ivec2 size() const { return size_; }
   int samples() const { return samples_; }

@@ -7,8 +7,7 @@ namespace qv {
 void InteractiveQuality::reset(int lod_levels, int still_samples) {
   still_samples_ = still_samples > 1 ? still_samples : 0;
   steps_.clear();
-  for (int level = 0; level <= std::max(lod_levels, 0); ++level)
-    steps_.push_back({level, still_samples_, 1.0f, true});
+  for (int level = 0; level <= std::max(lod_levels, 0); ++level) steps_.push_back({level, still_samples_, 1.0f, true});
   const int coarsest = std::max(lod_levels, 0);
   if (still_samples_ > 1) steps_.push_back({coarsest, 0, 1.0f, true});
   steps_.push_back({coarsest, 0, 0.75f, true});

@@ -10,9 +10,9 @@
 namespace qv {
 
 struct FrameQuality {
-  int lod_level = 0;    // 0: the full mesh; n: the n-th simplified level (past the last: the coarsest)
-  int samples = 0;      // multisampling of the scene (0 or 1: none)
-  float scale = 1.0f;   // the scene's resolution relative to the framebuffer, in (0, 1]
+  int lod_level = 0;   // 0: the full mesh; n: the n-th simplified level (past the last: the coarsest)
+  int samples = 0;     // multisampling of the scene (0 or 1: none)
+  float scale = 1.0f;  // the scene's resolution relative to the framebuffer, in (0, 1]
   bool interactive = false;
   bool operator==(const FrameQuality& o) const {
     return lod_level == o.lod_level && samples == o.samples && scale == o.scale && interactive == o.interactive;

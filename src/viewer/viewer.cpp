@@ -9,6 +9,7 @@
 #include "math/rotation_spec.h"
 #include "mesh/shapes.h"
 #include "render/frame_target.h"
+#include "render/pixel_rects.h"
 #include "ui/axis_demo.h"
 #include "viewer/file_camera.h"
 #include "viewer/overlay_lines.h"
@@ -366,6 +367,7 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
   dirty_ = false;
   animation_requested_ = false;  // the panels ask again after this frame if they still animate
   scene_drawn_ = false;
+  repainted_.clear();
   if (!gl_ready_ || framebuffer_size.x <= 0 || framebuffer_size.y <= 0) return;  // minimised: nothing to draw
   const AxisDemoSettings& demo = settings_.axis_demo;
 
@@ -443,7 +445,32 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
   world_lines_.clear();
   // A layer shown again has the picture this quality draws (the key holds it).
   shown_interactive_ = quality.interactive;
-  scene_layer_.present(framebuffer_size);
+
+  // Repaint: everything, or only the viewport if the scene changed and where the panels changed.
+  const PixelRect view_out = framebuffer_rect(view, window_size, framebuffer_size);
+  repainted_.clear();
+  if (!framebuffer_kept_ || framebuffer_size != repainted_size_ || view_out != repainted_view_) {
+    repainted_.push_back({0, 0, framebuffer_size.x, framebuffer_size.y});
+  } else {
+    if (scene_drawn_) repainted_.push_back(view_out);
+    repainted_.insert(repainted_.end(), damage_.begin(), damage_.end());
+    merge_rects(repainted_);
+  }
+  for (const PixelRect& r : repainted_) scene_layer_.present(framebuffer_size, r);
+  repainted_size_ = framebuffer_size;
+  repainted_view_ = view_out;
+  framebuffer_kept_ = false;
+  damage_.clear();
+}
+
+void Viewer::set_framebuffer_kept(bool kept, const std::vector<PixelRect>& damage) {
+  framebuffer_kept_ = kept;
+  damage_.assign(damage.begin(), damage.end());
+}
+
+void Viewer::repaint_all(glm::ivec2 framebuffer_size) {
+  repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
+  scene_layer_.present(framebuffer_size, repainted_.front());
 }
 
 void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params,

@@ -130,6 +130,16 @@ class Viewer {
   bool still_frame_due(double t_s) const { return shown_interactive_ && !in_motion(t_s); }
   // When the still frame falls due if nothing happens before (< 0: it does not wait on time).
   double still_frame_at_s() const;
+  // --- Repainting only what changed ---
+  // For the next draw only: the bound framebuffer still holds the last frame (the window's back buffer
+  // age is 1), so draw() repaints only the viewport when the scene changed and `damage` (where the
+  // panels changed: their layer is laid over again there). Without it every draw repaints everything.
+  void set_framebuffer_kept(bool kept, const std::vector<PixelRect>& damage);
+  // Where the last draw repainted the framebuffer (disjoint; GL's origin): the panels are laid over
+  // exactly these.
+  const std::vector<PixelRect>& repainted() const { return repainted_; }
+  // Repaints the whole framebuffer from the scene layer (a screenshot without panels).
+  void repaint_all(glm::ivec2 framebuffer_size);
   // The last draw drew the scene (false: it showed the layer of the frame before again).
   bool scene_drawn() const { return scene_drawn_; }
   long long scene_draws() const { return scene_draws_; }
@@ -222,6 +232,10 @@ class Viewer {
   std::vector<std::size_t> level_triangles_;
   std::string levels_note_;
   SceneLayer scene_layer_;
+  bool framebuffer_kept_ = false;
+  std::vector<PixelRect> damage_, repainted_;
+  glm::ivec2 repainted_size_{0};
+  PixelRect repainted_view_;
   std::uint64_t scene_key_ = 0;
   bool scene_drawn_ = false;
   long long scene_draws_ = 0;
