@@ -19,9 +19,7 @@ PixelRect join(const PixelRect& a, const PixelRect& b) {
 
 bool empty(const PixelRect& r) { return r.w <= 0 || r.h <= 0; }
 
-bool operator==(const PixelRect& a, const PixelRect& b) {
-  return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h;
-}
+bool operator==(const PixelRect& a, const PixelRect& b) { return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h; }
 
 PixelRect intersection(const PixelRect& a, const PixelRect& b) {
   const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
@@ -44,8 +42,8 @@ void merge_rects(std::vector<PixelRect>& rects, std::size_t limit) {
           continue;
         }
         const int px1 = p.x + p.w, py1 = p.y + p.h, ex1 = e.x + e.w, ey1 = e.y + e.h;
-        if (p.y < e.y) next.push_back({p.x, p.y, p.w, e.y - p.y});      // below e
-        if (py1 > ey1) next.push_back({p.x, ey1, p.w, py1 - ey1});      // above e
+        if (p.y < e.y) next.push_back({p.x, p.y, p.w, e.y - p.y});  // below e
+        if (py1 > ey1) next.push_back({p.x, ey1, p.w, py1 - ey1});  // above e
         const int y0 = std::max(p.y, e.y), y1 = std::min(py1, ey1);
         if (p.x < e.x) next.push_back({p.x, y0, e.x - p.x, y1 - y0});  // left of e
         if (px1 > ex1) next.push_back({ex1, y0, px1 - ex1, y1 - y0});  // right of e

@@ -53,6 +53,14 @@ TEST(ScreenshotBundled, WithTrackballOverlay) {
   expect_render_matches(kBundled, "plane_overlay", "axis:1,1,0:35", options);
 }
 
+// The window's interactive frame at its coarsest (`render --frame interactive`): the aircraft has too few
+// triangles for simplified levels, so it is the same scene at half resolution, stretched.
+TEST(ScreenshotBundled, InteractiveFrameAtHalfResolution) {
+  HeadlessOptions options = flat();
+  options.interactive_frame = true;
+  expect_render_matches(kBundled, "plane_oblique_interactive", "euler:ZXY:30,20,10", options);
+}
+
 // --- The Khronos samples: every container and feature they exercise ---
 const char* kOblique = "euler:YXZ:35,-25,0";
 TEST(ScreenshotSamples, BoxGltf) { expect_render_matches(kSamples + "/Box/glTF/Box.gltf", "box", kOblique); }

@@ -97,6 +97,21 @@ TEST(EventScript, ASetLineChangesOnlyTheFieldsItNames) {
   EXPECT_EQ(s.snap_deg, 7.0f);
 }
 
+TEST(EventScript, TheInteractiveFramesSettingIsTheViewersAndRoundTrips) {
+  const Expected<EventScript> r = parse_event_script("{\"t\":0,\"event\":\"set\",\"interactive_frames\":false}");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  const SettingsChange& change = r->events[0].settings;
+  EXPECT_EQ(change.fields, unsigned(setting_interactive_frames));
+  EXPECT_FALSE(change.interactive_frames);
+  // It names no trackball setting: applying it leaves the trackball's as they were.
+  TrackballSettings s, before;
+  apply(change, s);
+  EXPECT_EQ(format_settings_object(s), format_settings_object(before));
+  EXPECT_EQ(format_script_event(r->events[0]), "{\"t\":0,\"event\":\"set\",\"interactive_frames\":false}");
+  EXPECT_EQ(error_of("{\"t\":0,\"event\":\"set\",\"interactive_frames\":\"off\"}"),
+            "line 1: \"interactive_frames\" must be true or false, not string");
+}
+
 TEST(EventScript, ChangeBetweenNamesExactlyTheChangedFields) {
   TrackballSettings a, b;
   EXPECT_EQ(change_between(a, b).fields, 0u);

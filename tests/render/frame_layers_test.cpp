@@ -1,0 +1,194 @@
+// The frame's layers (OSMesa, whose buffer keeps the last frame as the window's back buffer does):
+//   - a frame whose scene did not change shows the scene layer again without drawing the model;
+//   - a frame that repaints only what changed (Viewer::set_framebuffer_kept) ends in the same picture as
+//     one that repaints everything, after drags and panel changes;
+//   - the panels through their cached layer look like the panels drawn straight;
+//   - an interactive frame draws a simplified level at half resolution, and still resembles the still one;
+//   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased.
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hosts/imgui_layer.h"
+#include "mesh/shapes.h"
+#include "platform/osmesa_context.h"
+#include "render/frame_target.h"
+#include "render/read_pixels.h"
+#include "viewer/viewer.h"
+#include "viewer/viewer_panels.h"
+
+namespace qv {
+namespace {
+
+InputEvent pointer(InputEvent::Type type, double t, float x, float y) {
+  InputEvent e;
+  e.type = type;
+  e.time_s = t;
+  e.x = x;
+  e.y = y;
+  e.button = MouseButton::left;
+  return e;
+}
+
+// The largest difference of any channel between two RGBA8 pictures of the same size, and how many
+// pixels differ at all.
+struct Difference {
+  int max_channel = 0;
+  long pixels = 0;
+};
+Difference compare(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  Difference d;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); i += 4) {
+    int m = 0;
+    for (std::size_t c = 0; c < 4; ++c) m = std::max(m, std::abs(int(a[i + c]) - int(b[i + c])));
+    d.max_channel = std::max(d.max_channel, m);
+    d.pixels += m > 0;
+  }
+  return d;
+}
+
+class FrameLayers : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Expected<std::unique_ptr<OsmesaContext>> created = OsmesaContext::create(kSize.x, kSize.y);
+    ASSERT_TRUE(created.has_value()) << created.error().message;
+    context_ = std::move(*created);
+    ASSERT_TRUE(viewer_.init_gl().has_value());
+  }
+  std::vector<std::uint8_t> pixels() {
+    finish_frame();
+    std::vector<std::uint8_t> out;
+    read_framebuffer_rgba(kSize.x, kSize.y, out);
+    return out;
+  }
+  // One frame as the window draws it: panels pass, scene, panels laid over what was repainted.
+  void frame(double t, bool kept, ImGuiLayer* ui = nullptr) {
+    if (ui) {
+      ui->begin_frame(kSize, glm::vec2(1.0f), 1.0f / 60.0f);
+      requests_.clear();
+      draw_viewer_panels(viewer_, 1.0f / 60.0f, t, requests_);
+      ui->end_frame();
+      viewer_.set_framebuffer_kept(kept, ui->damage());
+    } else {
+      viewer_.set_framebuffer_kept(kept, {});
+    }
+    viewer_.frame(t, kSize, kSize);
+    if (ui) ui->draw(viewer_.repainted());
+  }
+  static constexpr glm::ivec2 kSize{480, 360};
+  std::unique_ptr<OsmesaContext> context_;
+  Viewer viewer_;
+  std::vector<InputEvent> requests_;
+};
+
+TEST_F(FrameLayers, AnUnchangedSceneIsShownAgainWithoutDrawingTheModel) {
+  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  viewer_.settings().show_panels = false;
+  frame(0.0, false);
+  const long long drawn = viewer_.scene_draws();
+  const std::vector<std::uint8_t> first = pixels();
+  frame(0.5, false);  // nothing changed: the layer again
+  EXPECT_EQ(viewer_.scene_draws(), drawn);
+  EXPECT_FALSE(viewer_.scene_drawn());
+  EXPECT_EQ(compare(first, pixels()).pixels, 0);
+  viewer_.trackball().set_orientation(glm::angleAxis(0.4f, glm::vec3(0.0f, 1.0f, 0.0f)));
+  frame(1.0, false);  // turned: drawn again, and the picture changed
+  EXPECT_EQ(viewer_.scene_draws(), drawn + 1);
+  EXPECT_GT(compare(first, pixels()).pixels, 500);
+}
+
+TEST_F(FrameLayers, RepaintingOnlyWhatChangedEndsInTheFullPicture) {
+  ImGuiLayer ui;
+  ASSERT_TRUE(ui.init(nullptr, "", 1.0f).has_value());
+  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  // The panels settle over a few frames; then a drag over the view, a hover over the panels and a
+  // toggle, each frame repainting only what it changed.
+  for (int i = 0; i < 4; ++i) frame(0.1 * i, i > 0, &ui);
+  double t = 1.0;
+  viewer_.handle(pointer(InputEvent::Type::press, t, 300.0f, 180.0f));
+  long long repainted = 0;
+  for (int i = 1; i <= 8; ++i) {
+    t += 0.05;
+    viewer_.handle(pointer(InputEvent::Type::move, t, 300.0f + 12.0f * i, 180.0f + 5.0f * i));
+    frame(t, true, &ui);
+    for (const PixelRect& r : viewer_.repainted()) repainted += static_cast<long long>(r.w) * r.h;
+  }
+  viewer_.handle(pointer(InputEvent::Type::release, t, 396.0f, 220.0f));
+  frame(t += 0.05, true, &ui);
+  viewer_.settings().shading = Shading::flat;  // the Model panel's radio button changes with it
+  frame(t += 0.05, true, &ui);
+  frame(t += 0.05, true, &ui);
+  const std::vector<std::uint8_t> partial = pixels();
+  // Each drag frame repainted less than the whole window (the view and the Orientation panel).
+  EXPECT_LT(repainted, 8LL * kSize.x * kSize.y);
+  frame(t, false, &ui);  // the same state, everything repainted
+  const Difference d = compare(partial, pixels());
+  EXPECT_EQ(d.pixels, 0) << "max channel difference " << d.max_channel;
+  ui.shutdown();
+}
+
+TEST_F(FrameLayers, CachedPanelsLookLikePanelsDrawnStraight) {
+  ImGuiLayer ui;
+  ASSERT_TRUE(ui.init(nullptr, "", 1.0f).has_value());
+  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  for (int i = 0; i < 4; ++i) frame(0.1 * i, false, &ui);
+  const std::vector<std::uint8_t> cached = pixels();
+  ui.set_cached(false);
+  frame(0.4, false, &ui);
+  const std::vector<std::uint8_t> straight = pixels();
+  // Premultiplied compositing rounds once more than blending straight: at most a step or two.
+  const Difference d = compare(cached, straight);
+  EXPECT_LE(d.max_channel, 2) << d.pixels << " pixels differ";
+  ui.shutdown();
+}
+
+TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtHalfResolution) {
+  viewer_.set_builds_levels(true);
+  viewer_.set_model(make_uv_sphere(400000), "sphere", {}, {});
+  viewer_.wait_for_levels();
+  ASSERT_EQ(viewer_.level_triangles().size(), 2u);  // <= 200k and <= 50k
+  EXPECT_LE(viewer_.level_triangles().back(), 75000u);
+  viewer_.settings().show_panels = false;
+  viewer_.settings().shading = Shading::flat;
+  frame(0.0, false);
+  const std::vector<std::uint8_t> still = pixels();
+  const FrameQuality coarsest = viewer_.interactive_quality().coarsest();
+  EXPECT_EQ(coarsest.lod_level, 2);
+  EXPECT_EQ(coarsest.samples, 0);
+  EXPECT_EQ(coarsest.scale, 0.5f);
+  viewer_.set_frame_quality(coarsest);
+  frame(0.1, false);
+  EXPECT_TRUE(viewer_.scene_drawn());
+  const std::vector<std::uint8_t> interactive = pixels();
+  // Blurrier at its edges, the same picture elsewhere: few pixels differ by more than a few steps.
+  long far = 0;
+  for (std::size_t i = 0; i < still.size(); i += 4)
+    far += std::abs(int(still[i]) - int(interactive[i])) > 24 || std::abs(int(still[i + 1]) - int(interactive[i + 1])) > 24;
+  EXPECT_GT(compare(still, interactive).pixels, 0);
+  EXPECT_LT(far, kSize.x * kSize.y / 50) << far << " pixels differ by more than 24";
+  viewer_.set_frame_quality(viewer_.interactive_quality().still());
+  frame(0.2, false);
+  EXPECT_EQ(compare(still, pixels()).pixels, 0);  // the still frame comes back exactly
+}
+
+TEST_F(FrameLayers, TheMultisampledStillFrameIsTheHeadlessPictureAntialiased) {
+  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  viewer_.settings().show_panels = false;
+  viewer_.settings().shading = Shading::flat;
+  frame(0.0, false);
+  const std::vector<std::uint8_t> single = pixels();
+  viewer_.set_still_samples(4);
+  frame(0.1, false);
+  const std::vector<std::uint8_t> msaa = pixels();
+  // Only edges change: some pixels, and each by an edge's partial coverage, not a different picture.
+  const Difference d = compare(single, msaa);
+  EXPECT_GT(d.pixels, 50);
+  EXPECT_LT(d.pixels, kSize.x * kSize.y / 10);
+}
+
+}  // namespace
+}  // namespace qv
