@@ -16,7 +16,11 @@
 namespace qv {
 namespace {
 
-constexpr const char* kUsage = "usage: quatview info MODEL [--json]";
+constexpr const char* kUsage = "usage: quatview info MODEL [--json] [--no-levels]";
+constexpr const char* kOptions =
+    "  --json       the same as one JSON object\n"
+    "  --no-levels  do not simplify the mesh for interaction (faster on big models; the interaction line\n"
+    "               then says so)";
 constexpr const char* kExitStatus =
     "exit status: 0 the model loads, 2 bad arguments or a model that does not load (one line on stderr),\n"
     "3 standard output could not be written";
@@ -173,14 +177,15 @@ void print_text(const std::string& path, const LoadedModel& result, const LodSet
 }  // namespace
 
 int run_info_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  static const ArgumentSpec spec{{{"--json", "", 0, "", ""}, {"--help", "-h", 0, "", ""}}};
+  static const ArgumentSpec spec{
+      {{"--json", "", 0, "", ""}, {"--no-levels", "", 0, "", ""}, {"--help", "-h", 0, "", ""}}};
   const Expected<ParsedArguments> parsed = parse_arguments(args, spec);
   if (!parsed) {
     err << "quatview info: " << parsed.error().message << "\n" << kUsage << "\n";
     return 2;
   }
   if (parsed->has("--help")) {
-    out << kUsage << "\n" << kExitStatus << "\n";
+    out << kUsage << "\n" << kOptions << "\n" << kExitStatus << "\n";
     return 0;
   }
   if (parsed->positional.size() > 1) {
@@ -212,7 +217,8 @@ int run_info_command(const std::vector<std::string>& args, std::ostream& out, st
     err << "quatview info: " << printable(result.error().message, 1024) << "\n";
     return 2;
   }
-  const LodSet lod = build_lod_levels(result->mesh);
+  const LodSet lod =
+      parsed->has("--no-levels") ? LodSet{{}, "not built (--no-levels)"} : build_lod_levels(result->mesh);
   if (as_json) {
     print_json(path, *result, lod, out);
   } else {

@@ -30,7 +30,9 @@ PixelRect intersection(const PixelRect& a, const PixelRect& b) {
 void merge_rects(std::vector<PixelRect>& rects, std::size_t limit) {
   // Each rectangle is added as the pieces of it no earlier one covers (up to four per overlap), so the
   // union stays exactly the same and nothing is repainted twice.
-  std::vector<PixelRect> out, pieces, next;
+  // Kept from call to call (each thread its own): a steady frame allocates nothing.
+  static thread_local std::vector<PixelRect> out, pieces, next;
+  out.clear();
   for (const PixelRect& r : rects) {
     if (empty(r)) continue;
     pieces.assign(1, r);
@@ -57,7 +59,7 @@ void merge_rects(std::vector<PixelRect>& rects, std::size_t limit) {
     for (const PixelRect& r : out) all = join(all, r);
     out.assign(1, all);
   }
-  rects.swap(out);
+  rects.assign(out.begin(), out.end());
 }
 
 }  // namespace qv

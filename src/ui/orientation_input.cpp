@@ -93,7 +93,14 @@ void format_orientation_field(OrientationField field, const glm::dquat& q_in, co
       double v[3] = {e.angles_rad.x * kRadToDeg, e.angles_rad.y * kRadToDeg, e.angles_rad.z * kRadToDeg};
       return join(v, 3, NumberKind::degrees, out);
     }
-    case OrientationField::spec: out = orientation_spec(q); return;
+    case OrientationField::spec: {
+      // Into `out`'s own storage: a panel that shows it every frame allocates nothing.
+      const glm::dquat c = canonical(normalize_or_identity(q));
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "quat:%.17g,%.17g,%.17g,%.17g", c.w, c.x, c.y, c.z);
+      out.assign(buf);
+      return;
+    }
   }
   out.clear();
 }

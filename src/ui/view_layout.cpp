@@ -24,7 +24,8 @@ namespace {
 // do not fit scrolls.
 void stack_column(const std::vector<PanelRequest>& panels, PanelSide side, float x, float w, float top, float bottom,
                   const LayoutMetrics& m, ViewLayout& out) {
-  std::vector<std::size_t> column;
+  static thread_local std::vector<std::size_t> column;  // kept: a steady frame allocates nothing
+  column.clear();
   for (std::size_t i = 0; i < panels.size(); ++i)
     if (panels[i].side == side) column.push_back(i);
   const float gap = 0.5f * m.margin;

@@ -1,6 +1,7 @@
 #include "viewer/viewer_panels.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <string>
 
@@ -69,7 +70,19 @@ void draw_status_line(Viewer& viewer, const ScreenRect& r) {
     std::snprintf(ms, sizeof ms, "frame %s ms", format_number(viewer.frame_ms(), NumberKind::milliseconds).c_str());
     const float ms_w = ImGui::CalcTextSize(ms).x;
     ImGui::SetCursorPos(ImVec2(ImGui::GetStyle().FramePadding.x, text_y));
-    const std::string modes = viewer.mode_line();
+    // Made again only when a setting it shows changes: a steady frame allocates nothing.
+    const TrackballSettings& s = viewer.trackball().settings();
+    const float key[] = {float(s.mode),      float(s.surface), float(s.angle),
+                         float(s.ball),      float(s.frame),   float(s.spin),
+                         s.spin_half_life_s, s.snap_deg,       float(viewer.settings().orbit_camera)};
+    static thread_local std::string modes;
+    static thread_local std::array<float, 9> modes_key{};
+    static thread_local bool made = false;
+    if (!made || !std::equal(std::begin(key), std::end(key), modes_key.begin())) {
+      std::copy(std::begin(key), std::end(key), modes_key.begin());
+      modes = viewer.mode_line();
+      made = true;
+    }
     ImGui::PushClipRect(ImVec2(r.x, r.y),
                         ImVec2(r.right() - ms_w - 2.0f * ImGui::GetStyle().FramePadding.x, r.bottom()), true);
     ImGui::TextUnformatted(modes.c_str());

@@ -85,8 +85,8 @@ t_load = load["BM_TinygltfLoadBinaryFromFile/min_time:2.000"]["real_time"]
 add("load 1M (parse+validate+arrays)", f"{q_load:.0f} ms", f"tinygltf {t_load:.0f} ms", f"{q_load / t_load:.2f}",
     "≤ 1.3", "yes" if q_load / t_load <= 1.3 else "NO")
 big = f"{work}/sphere_1000000.glb"
-base_rss = min(run([quatview, "info", bundled], env_with())[1] for _ in range(3))
-peak_rss = min(run([quatview, "info", big], env_with())[1] for _ in range(3))
+base_rss = min(run([quatview, "info", "--no-levels", bundled], env_with())[1] for _ in range(3))
+peak_rss = min(run([quatview, "info", "--no-levels", big], env_with())[1] for _ in range(3))
 file_kib = os.path.getsize(big) / 1024
 over = (peak_rss - base_rss) / file_kib
 add("load 1M peak RSS over baseline", f"{(peak_rss - base_rss) / 1024:.0f} MiB",

@@ -167,7 +167,8 @@ TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtHalfResolution) {
   // Blurrier at its edges, the same picture elsewhere: few pixels differ by more than a few steps.
   long far = 0;
   for (std::size_t i = 0; i < still.size(); i += 4)
-    far += std::abs(int(still[i]) - int(interactive[i])) > 24 || std::abs(int(still[i + 1]) - int(interactive[i + 1])) > 24;
+    far += std::abs(int(still[i]) - int(interactive[i])) > 24 ||
+           std::abs(int(still[i + 1]) - int(interactive[i + 1])) > 24;
   EXPECT_GT(compare(still, interactive).pixels, 0);
   EXPECT_LT(far, kSize.x * kSize.y / 50) << far << " pixels differ by more than 24";
   viewer_.set_frame_quality(viewer_.interactive_quality().still());
