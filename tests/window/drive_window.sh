@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# drive_window.sh QUATVIEW MODEL OUTDIR SCENARIO [DX DY]: runs the viewer in a fresh Xvfb with
-# --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png,
+# drive_window.sh QUATVIEW MODEL OUTDIR SCENARIO [DX DY]: runs the viewer in a fresh Xvfb, in OUTDIR with
+# a fresh imgui.ini (the default panel layout, nothing kept from an earlier run), with
+# --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png;
 # drives it with xdotool as SCENARIO says, and quits it with Ctrl+Q. OUTDIR/exit_code holds the viewer's
-# exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario checked from
-# outside.
+# exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario checked
+# from outside.
 #   still        open, wait, quit
 #   drag         press at the centre, move by (DX, DY) in 10 steps, hold still, release
 #   drag_flee    the same, then move far away right after the release (must change nothing)
@@ -16,13 +17,19 @@ fi
 shift
 quatview=$1 model=$2 out=$3 scenario=$4 dx=${5:-0} dy=${6:-0}
 mkdir -p "$out"
-rm -f "$out"/record.jsonl "$out"/state.json "$out"/window.png "$out"/exit_code "$out"/notes "$out"/stderr
+# The viewer runs in OUTDIR: relative paths are made absolute first (the title names the model as given).
+absolute() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
+quatview=$(absolute "$quatview") model=$(absolute "$model") out=$(absolute "$out")
+rm -f "$out"/record.jsonl "$out"/state.json "$out"/window.png "$out"/exit_code "$out"/notes "$out"/stderr \
+  "$out"/imgui.ini
+cd "$out"
 # --exit-after is only a safety net: Ctrl+Q quits once the scenario is done.
 "$quatview" "$model" --size 1280x800 --exit-after 60 --record "$out/record.jsonl" --state-out "$out/state.json" \
   --screenshot-on-exit "$out/window.png" 2> "$out/stderr" &
 pid=$!
-wid=$(timeout 30 xdotool search --sync --onlyvisible --name '^quatview' | head -n 1)
-sleep 1.5
+# The title names the model once it is loaded and shown; then the panels settle over a few frames.
+wid=$(timeout 30 xdotool search --sync --onlyvisible --name '^quatview - ' | head -n 1)
+sleep 0.5
 # One binary serves both hosts, but the windowed process must not load OSMesa (it is dlopen'ed only by the
 # headless commands): two GL libraries in one process is how pictures go silently black.
 if grep -q libOSMesa "/proc/$pid/maps"; then

@@ -3,31 +3,19 @@
 // object to the right (positive rotation about the view's +y), so the nose's red moves right.
 // Also: the release keeps the last move's position, Esc never quits, Ctrl+Q does (exit 0), a recording
 // replays headless to the same orientation, and with no display the window fails naming `quatview render`.
-#include <algorithm>
-#include <cmath>
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <optional>
-#include <sstream>
 #include <string>
-
-#include <glm/gtc/quaternion.hpp>
 
 #include <gtest/gtest.h>
 
-#include "image/png_io.h"
 #include "json/json_parse.h"
-#include "support/golden_image.h"
+#include "window_run.h"
 
 namespace qv {
 namespace {
-
-std::string output_path(const std::string& name) {
-  std::filesystem::create_directories(test_output_dir());
-  return test_output_dir() + "/" + name;
-}
 
 struct RedBlob {
   int pixels = 0;
@@ -48,57 +36,6 @@ RedBlob red_pixels(const Image& image) {
     }
   if (blob.pixels) blob.mean_x = sum_x / blob.pixels;
   return blob;
-}
-
-// One run of drive_window.sh: its picture, STATE.json, recording, exit status and standard error.
-struct WindowRun {
-  std::string dir;
-  Image picture;
-  glm::dquat orientation{1, 0, 0, 0};
-  int exit_code = -1;
-  std::string notes;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The orientation in a STATE.json (the rotation report's "quat_wxyz").
-std::optional<glm::dquat> state_orientation(const std::string& path) {
-  const Expected<JsonValue> json = parse_json(read_text(path));
-  if (!json.has_value()) return std::nullopt;
-  const JsonValue* orientation = json->find("orientation");
-  const JsonValue* q = orientation ? orientation->find("quat_wxyz") : nullptr;
-  if (!q || q->array.size() != 4) return std::nullopt;
-  return glm::dquat(q->array[0].number, q->array[1].number, q->array[2].number, q->array[3].number);
-}
-
-double degrees_between(const glm::dquat& a, const glm::dquat& b) {
-  return glm::degrees(2.0 * std::acos(std::min(1.0, std::fabs(glm::dot(a, b)))));
-}
-
-WindowRun run_window(const std::string& name, const std::string& scenario, int dx = 0, int dy = 0) {
-  WindowRun run;
-  run.dir = output_path(name);
-  std::string command = std::string(QUATVIEW_WINDOW_SCRIPT) + " " + QUATVIEW_BINARY + " " + QUATVIEW_BUNDLED_MODEL +
-                        " " + run.dir + " " + scenario + " " + std::to_string(dx) + " " + std::to_string(dy);
-  int status = std::system(command.c_str());
-  EXPECT_EQ(status, 0) << command;
-  const Expected<Image> image = read_png(run.dir + "/window.png");
-  EXPECT_TRUE(image.has_value()) << image.error().message;
-  if (image) run.picture = *image;
-  auto q = state_orientation(run.dir + "/state.json");
-  EXPECT_TRUE(q) << run.dir << "/state.json has no orientation";
-  if (q) run.orientation = *q;
-  run.exit_code = std::atoi(read_text(run.dir + "/exit_code").c_str());
-  run.notes = read_text(run.dir + "/notes");
-  // ctest sets QUATVIEW_GL_CHECKS=1: the window prints every GL error (render/gl_errors.h).
-  const std::string stderr_text = read_text(run.dir + "/stderr");
-  EXPECT_EQ(stderr_text.find("OpenGL error"), std::string::npos) << stderr_text;
-  return run;
 }
 
 TEST(Window, OpensShowsTheModelAndADragRightTurnsTheNoseRight) {
@@ -159,7 +96,9 @@ TEST(Window, ARecordingReplaysHeadlessToTheWindowsOrientation) {
   std::string command = std::string(QUATVIEW_BINARY) + " render " + QUATVIEW_BUNDLED_MODEL + " --script " + run.dir +
                         "/record.jsonl --state-out " + replay_state + " -o " + run.dir + "/replay.png";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  auto replayed = state_orientation(replay_state);
+  const Expected<JsonValue> replay = parse_json(read_text(replay_state));
+  ASSERT_TRUE(replay.has_value()) << replay_state;
+  auto replayed = state_orientation(*replay);
   ASSERT_TRUE(replayed);
   EXPECT_GT(degrees_between(run.orientation, glm::dquat(1, 0, 0, 0)), 5.0);
   EXPECT_LT(degrees_between(run.orientation, *replayed), 0.01);
