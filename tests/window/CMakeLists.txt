@@ -1,6 +1,8 @@
-# The real window under Xvfb, driven by xdotool: it opens, shows the model, and a drag rotates it the way
-# the trackball says. Needs xvfb-run and xdotool (scripts/deps --test installs them).
-add_executable(window_tests ${CMAKE_CURRENT_SOURCE_DIR}/window_run.cpp ${CMAKE_CURRENT_SOURCE_DIR}/window_drag_test.cpp)
+# The real window under Xvfb, driven by xdotool: it opens, shows the model, a drag rotates it the way the
+# trackball says, and the picture at rest is the full still frame. Needs xvfb-run, xdotool and
+# ImageMagick's import (scripts/deps --test installs them).
+add_executable(window_tests ${CMAKE_CURRENT_SOURCE_DIR}/window_run.cpp ${CMAKE_CURRENT_SOURCE_DIR}/window_drag_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/window_frames_test.cpp)
 target_link_libraries(window_tests PRIVATE image json test_support GTest::gtest_main)
 target_compile_definitions(window_tests PRIVATE
   QUATVIEW_BINARY="$<TARGET_FILE:quatview>"

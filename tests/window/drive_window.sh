@@ -1,31 +1,35 @@
 #!/usr/bin/env bash
-# drive_window.sh QUATVIEW MODEL OUTDIR SCENARIO [DX DY]: runs the viewer in a fresh Xvfb, in OUTDIR with
-# a fresh imgui.ini (the default panel layout, nothing kept from an earlier run), with
-# --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png;
-# drives it with xdotool as SCENARIO says, and quits it with Ctrl+Q. OUTDIR/exit_code holds the viewer's
-# exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario checked
-# from outside.
+# drive_window.sh QUATVIEW MODEL OUTDIR SCENARIO [DX DY [ARGS...]]: runs the viewer in a fresh Xvfb, in
+# OUTDIR with a fresh imgui.ini (the default panel layout, nothing kept from an earlier run), with
+# --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png and any
+# further ARGS; drives it with xdotool as SCENARIO says, and quits it with Ctrl+Q. OUTDIR/exit_code holds
+# the viewer's exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario
+# checked from outside.
 #   still        open, wait, quit
 #   drag         press at the centre, move by (DX, DY) in 10 steps, hold still, release
 #   drag_flee    the same, then move far away right after the release (must change nothing)
 #   escape       drag, then Esc twice with no drag in progress (must not quit)
 #   type_euler   click the Orientation panel's Euler field, type 10, 20, 30 and Enter (xdotool's quick tap)
+#   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
+#                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
+#                1 s after the release (the window's pixels, taken with ImageMagick's import)
 set -euo pipefail
 if [ "${1:-}" != --inside-xvfb ]; then
   exec xvfb-run -a -s "-screen 0 1600x1000x24" bash "$0" --inside-xvfb "$@"
 fi
 shift
 quatview=$1 model=$2 out=$3 scenario=$4 dx=${5:-0} dy=${6:-0}
+shift $(($# < 6 ? $# : 6))
 mkdir -p "$out"
 # The viewer runs in OUTDIR: relative paths are made absolute first (the title names the model as given).
 absolute() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
 quatview=$(absolute "$quatview") model=$(absolute "$model") out=$(absolute "$out")
-rm -f "$out"/record.jsonl "$out"/state.json "$out"/window.png "$out"/exit_code "$out"/notes "$out"/stderr \
-  "$out"/imgui.ini
+rm -f "$out"/record.jsonl "$out"/state.json "$out"/window.png "$out"/held.png "$out"/rest.png "$out"/exit_code \
+  "$out"/notes "$out"/stderr "$out"/imgui.ini
 cd "$out"
 # --exit-after is only a safety net: Ctrl+Q quits once the scenario is done.
 "$quatview" "$model" --size 1280x800 --exit-after 60 --record "$out/record.jsonl" --state-out "$out/state.json" \
-  --screenshot-on-exit "$out/window.png" 2> "$out/stderr" &
+  --screenshot-on-exit "$out/window.png" "$@" 2> "$out/stderr" &
 pid=$!
 # The title names the model once it is loaded and shown; then the panels settle over a few frames.
 wid=$(timeout 30 xdotool search --sync --onlyvisible --name '^quatview - ' | head -n 1)
@@ -45,6 +49,24 @@ drag() {
     sleep 0.03
   done
   sleep 0.3  # hold still before releasing, so the release starts no spin
+}
+
+# One xdotool reads the whole path from a pipe: a process per move would be slower than the moves. The
+# path: the straight line to (DX, DY) bowed sideways by up to 60 px, 48 moves 8 ms apart.
+drag_path() {
+  awk -v dx="$dx" -v dy="$dy" -v wid="$wid" 'BEGIN {
+    printf "mousemove --window %s 640 400\nmousedown 1\n", wid
+    len = sqrt(dx * dx + dy * dy); if (len == 0) len = 1
+    for (i = 1; i <= 48; ++i) {
+      t = i / 48; bow = 60 * sin(3.14159265 * t)
+      x = 640 + dx * t - bow * dy / len; y = 400 + dy * t + bow * dx / len
+      printf "mousemove --window %s %d %d\nsleep 0.008\n", wid, x, y
+    }
+  }' | xdotool -
+}
+
+screenshot() {
+  import -window "$wid" "$1"
 }
 
 case "$scenario" in
@@ -71,9 +93,16 @@ case "$scenario" in
     xdotool type --window "$wid" "10, 20, 30"
     xdotool key --window "$wid" Return
     ;;
+  path)
+    drag_path
+    sleep 0.8  # held still: the still frame is due 0.1 s after the last move
+    screenshot "$out/held.png"
+    xdotool mouseup 1
+    ;;
   *) echo "drive_window.sh: unknown scenario $scenario" >&2; kill "$pid"; exit 2 ;;
 esac
 sleep 1
+if [ "$scenario" = path ]; then screenshot "$out/rest.png"; fi
 echo "title: $(xdotool getwindowname "$wid")" >> "$out/notes"
 xdotool key --window "$wid" ctrl+q
 status=0
