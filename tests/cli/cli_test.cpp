@@ -18,8 +18,9 @@ struct CommandRun {
   std::string out;  // stdout and stderr together
 };
 
-CommandRun run(const std::string& arguments) {
-  std::string command = std::string(QUATVIEW_BINARY) + " " + arguments + " 2>&1";
+// `prefix` goes before the binary (e.g. "env -u DISPLAY").
+CommandRun run(const std::string& arguments, const std::string& prefix = "") {
+  std::string command = prefix + std::string(QUATVIEW_BINARY) + " " + arguments + " 2>&1";
   CommandRun r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -96,6 +97,29 @@ TEST(Cli, BadArgumentsGiveOneLineOfUsageAndExitTwo) {
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
     EXPECT_LE(lines(r.out), 2) << args << "\n" << r.out;
   }
+}
+
+// A choice of frame the option does not know: one line naming the option and what was given, then only
+// the pointer to --help; nothing is written. The window's options are checked before it needs a display
+// (run without one here, so an option taken by mistake fails at once instead of opening a window).
+TEST(Cli, AnUnknownFrameChoiceIsOneLineNamingTheOptionAndExitsTwo) {
+  const std::string png = temp_path("frame_choice.png");
+  std::filesystem::remove(png);
+  const struct {
+    std::string prefix, arguments, option, value;
+  } cases[] = {
+      {"env -u DISPLAY -u WAYLAND_DISPLAY ", "--interactive-frames maybe", "--interactive-frames", "maybe"},
+      {"", "render " + std::string(QUATVIEW_BUNDLED_MODEL) + " -o " + png + " --frame bogus", "--frame", "bogus"}};
+  for (const auto& c : cases) {
+    CommandRun r = run(c.arguments, c.prefix);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << "\n" << r.out;
+    const std::string first = r.out.substr(0, r.out.find('\n'));
+    EXPECT_NE(first.find(c.option), std::string::npos) << first;
+    EXPECT_NE(first.find("'" + c.value + "'"), std::string::npos) << first;
+    const std::string rest = r.out.size() > first.size() ? r.out.substr(first.size() + 1) : "";
+    EXPECT_TRUE(rest.empty() || (lines(rest) == 1 && rest.find("--help)") != std::string::npos)) << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(png));
 }
 
 TEST(Cli, APanelsFileThatCannotBeReadIsOneLineAndExitTwo) {
