@@ -145,6 +145,9 @@ void WindowSession::end_frame() {
   const double frame_ms = (end_s - start_s) * 1000.0;
   viewer_.set_frame_ms(static_cast<float>(frame_ms));
   ++stats_.drawn;
+  // A motion ends with its last event, or, when it went on by itself (a flick's spin), when it stopped.
+  if (viewer_.frame_quality().interactive && viewer_.moving_by_itself()) moved_by_itself_s_ = frame_start_s_;
+  const double motion_end_s = std::max(last_input_s_, moved_by_itself_s_);
   if (viewer_.scene_drawn()) {
     if (viewer_.frame_quality().interactive) {
       stats_.interactive.add(frame_ms);
@@ -153,12 +156,12 @@ void WindowSession::end_frame() {
     } else {
       stats_.still.add(frame_ms);
       viewer_.interactive_quality().report_still(frame_ms);
-      if (motion_since_still_ && last_input_s_ >= 0.0) stats_.still_after_input.add((end_s - last_input_s_) * 1000.0);
+      if (motion_since_still_ && motion_end_s >= 0.0) stats_.still_after_input.add((end_s - motion_end_s) * 1000.0);
       motion_since_still_ = false;
     }
   } else if (!viewer_.frame_quality().interactive && motion_since_still_) {
     // The interactive picture already was the still one (a small model): it counts as shown now.
-    if (last_input_s_ >= 0.0) stats_.still_after_input.add((end_s - last_input_s_) * 1000.0);
+    if (motion_end_s >= 0.0) stats_.still_after_input.add((end_s - motion_end_s) * 1000.0);
     motion_since_still_ = false;
   }
   first_event_s_ = -1.0;

@@ -85,6 +85,7 @@ class WindowSession {
   double frame_start_s_ = 0.0;
   double first_event_s_ = -1.0;      // the first event this frame handles (< 0: none yet)
   double last_input_s_ = -1.0;       // the last pointer, wheel or key event
+  double moved_by_itself_s_ = -1.0;  // the last frame that found a spin, snap or animation running
   bool motion_since_still_ = false;  // interactive frames were drawn since the last still one
   FrameStats stats_;
   KeptBufferCheck kept_check_;

@@ -36,7 +36,8 @@ struct LayoutReport {
 
 // The window's frames (hosts/frame_stats.h): an interactive or still frame's time runs from the first
 // event it handles (its start when it handles none) to the end of its swap; still_after_input from a
-// motion's last event to the end of the swap of the still frame that followed it. Milliseconds.
+// motion's end (its last event, or for a spin the frame that last saw it turn) to the end of the swap of
+// the still frame that followed it. Milliseconds.
 struct FrameReport {
   struct Times {
     unsigned long long count = 0;

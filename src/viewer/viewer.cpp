@@ -103,12 +103,12 @@ void Viewer::set_still_samples(int samples) {
   if (!automatic_quality_) quality_ = interactive_quality_.still();
 }
 
-bool Viewer::in_motion(double t_s) const {
-  if (trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
-      (settings_.axis_demo.enabled && settings_.axis_demo.animate))
-    return true;
-  return t_s - last_motion_s_ < still_delay_s;
+bool Viewer::moving_by_itself() const {
+  return trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
+         (settings_.axis_demo.enabled && settings_.axis_demo.animate);
 }
+
+bool Viewer::in_motion(double t_s) const { return moving_by_itself() || t_s - last_motion_s_ < still_delay_s; }
 
 double Viewer::still_frame_at_s() const {
   if (!shown_interactive_ || trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
@@ -336,6 +336,17 @@ void Viewer::advance(double t_s) {
                                       : frame_camera(bounds_, camera_state_, view);
   update_trackball_geometry(view);
   trackball_.update(t_s);
+  // A damped spin whose whole remaining travel moves the ball's rim less than half a pixel is over: the
+  // trackball would turn it on for seconds more, invisibly, and the still frame waits for it.
+  if (trackball_.spinning() && !trackball_.dragging()) {
+    const TrackballSettings& s = trackball_.settings();
+    const double rim_px_s =
+        trackball_.spin_speed_rad_s() * std::max(trackball_.ball().radius_px.x, trackball_.ball().radius_px.y);
+    if (s.spin_half_life_s > 0.0f && rim_px_s * s.spin_half_life_s / std::log(2.0) < 0.5) {
+      trackball_.cancel();  // not dragging: stops the spin, nothing else
+      dirty_ = true;
+    }
+  }
 
   AxisDemoSettings& demo = settings_.axis_demo;
   if (demo.enabled && demo.animate) {

@@ -126,6 +126,8 @@ class Viewer {
   // Something moves: a drag or pan whose last change is younger than still_delay_s, a wheel zoom as
   // young, a spin, a snap, an animation.
   bool in_motion(double t_s) const;
+  // A spin, a snap or an animation runs: motion that continues without input.
+  bool moving_by_itself() const;
   // The picture on screen is an interactive frame and nothing moves any more: the still frame is due.
   bool still_frame_due(double t_s) const { return shown_interactive_ && !in_motion(t_s); }
   // When the still frame falls due if nothing happens before (< 0: it does not wait on time).
