@@ -108,34 +108,35 @@ vec3 tone_map(vec3 x) { return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 
 
 vec3 shade_pbr(vec3 base, vec3 n_geometric) {
   vec3 n = n_geometric;
-  if (u_has_normal && abs(v_world_tangent.w) > 0.5) {
-    // The file's TANGENT (glTF 2.0 3.7.2.1): B = w (N x T), the map's xyz in (T, B, N). T is made
-    // orthogonal to the interpolated normal first (Gram-Schmidt), as the spec's MikkTSpace frames assume.
+  if (u_has_normal) {
+    // The map's texel, read once for either tangent frame (llvmpipe runs both; the implicit derivatives
+    // are those of st either way).
     vec2 st = uv(u_normal_transform);
-    vec3 t = v_world_tangent.xyz - n * dot(n, v_world_tangent.xyz);
-    if (dot(t, t) > 1e-12) {
-      t = normalize(t);
-      vec3 b = sign(v_world_tangent.w) * cross(n, t);
-      vec3 m = texture(u_normal_texture, st).xyz * 2.0 - 1.0;
-      m.xy *= u_normal_scale;
-      vec3 mapped = mat3(t, b, n) * m;
-      if (dot(mapped, mapped) > 1e-12) n = normalize(mapped);
-    }
-  } else if (u_has_normal) {
-    // Tangent frame from screen-space derivatives, so no TANGENT is needed (Schueler, "Normal mapping
-    // without precomputed tangents", 2013). glTF's v runs down the image while a map's green is up,
-    // so the bitangent is the negated v gradient (b = n x t for a right-handed frame).
-    vec2 st = uv(u_normal_transform);
-    vec3 dp1 = dFdx(v_world_position), dp2 = dFdy(v_world_position);
-    vec2 duv1 = dFdx(st), duv2 = dFdy(st);
-    vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
-    vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
-    vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
-    float scale = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-20));
     vec3 m = texture(u_normal_texture, st).xyz * 2.0 - 1.0;
     m.xy *= u_normal_scale;
-    vec3 mapped = mat3(t * scale, -b * scale, n) * m;
-    if (dot(mapped, mapped) > 1e-12) n = normalize(mapped);
+    if (abs(v_world_tangent.w) > 0.5) {
+      // The file's TANGENT (glTF 2.0 3.7.2.1): B = w (N x T), the map's xyz in (T, B, N). T is made
+      // orthogonal to the interpolated normal first (Gram-Schmidt), as the spec's MikkTSpace frames assume.
+      vec3 t = v_world_tangent.xyz - n * dot(n, v_world_tangent.xyz);
+      if (dot(t, t) > 1e-12) {
+        t = normalize(t);
+        vec3 b = sign(v_world_tangent.w) * cross(n, t);
+        vec3 mapped = mat3(t, b, n) * m;
+        if (dot(mapped, mapped) > 1e-12) n = normalize(mapped);
+      }
+    } else {
+      // Tangent frame from screen-space derivatives, so no TANGENT is needed (Schueler, "Normal mapping
+      // without precomputed tangents", 2013). glTF's v runs down the image while a map's green is up,
+      // so the bitangent is the negated v gradient (b = n x t for a right-handed frame).
+      vec3 dp1 = dFdx(v_world_position), dp2 = dFdy(v_world_position);
+      vec2 duv1 = dFdx(st), duv2 = dFdy(st);
+      vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
+      vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
+      vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
+      float scale = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-20));
+      vec3 mapped = mat3(t * scale, -b * scale, n) * m;
+      if (dot(mapped, mapped) > 1e-12) n = normalize(mapped);
+    }
   }
   float metallic = u_metallic, roughness = u_roughness;
   if (u_has_metallic_roughness) {
@@ -188,23 +189,25 @@ void main() {
     base *= vec4(pow(texel.rgb, vec3(2.2)), texel.a);  // textures are sRGB-encoded
   }
   float alpha = material_alpha(base.a);
-  // Lines and points without normals have zero normals: unlit, the base colour as it is.
+  // One encode() at the end, not one per branch: llvmpipe runs every branch of a uniform condition under
+  // a mask, so each copy would cost its three pow()s on every fragment.
+  vec3 linear;
   if (dot(v_world_normal, v_world_normal) < 0.25 || (u_pbr && u_unlit)) {
-    o_color = vec4(encode(base.rgb), alpha);
-    return;
+    linear = base.rgb;  // lines and points without normals have zero normals: unlit, the base colour as it is
+  } else {
+    vec3 n = normalize(v_world_normal);
+    if (!gl_FrontFacing) n = -n;  // double-sided materials: light the back face as seen
+    if (u_pbr) {
+      linear = shade_pbr(base.rgb, n);
+    } else {
+      vec3 to_eye = normalize(u_eye_world - v_world_position);
+      float diffuse = max(dot(n, u_light_dir_world), 0.0);
+      vec3 half_vector = normalize(u_light_dir_world + to_eye);
+      float specular = diffuse > 0.0 ? pow(max(dot(n, half_vector), 0.0), 48.0) * 0.25 : 0.0;
+      float hemisphere = 0.5 + 0.5 * n.y;
+      vec3 ambient = mix(vec3(0.18, 0.17, 0.16), vec3(0.32, 0.34, 0.38), hemisphere);
+      linear = base.rgb * (ambient + 0.85 * diffuse) + vec3(specular);
+    }
   }
-  vec3 n = normalize(v_world_normal);
-  if (!gl_FrontFacing) n = -n;  // double-sided materials: light the back face as seen
-  if (u_pbr) {
-    o_color = vec4(encode(shade_pbr(base.rgb, n)), alpha);
-    return;
-  }
-  vec3 to_eye = normalize(u_eye_world - v_world_position);
-  float diffuse = max(dot(n, u_light_dir_world), 0.0);
-  vec3 half_vector = normalize(u_light_dir_world + to_eye);
-  float specular = diffuse > 0.0 ? pow(max(dot(n, half_vector), 0.0), 48.0) * 0.25 : 0.0;
-  float hemisphere = 0.5 + 0.5 * n.y;
-  vec3 ambient = mix(vec3(0.18, 0.17, 0.16), vec3(0.32, 0.34, 0.38), hemisphere);
-  vec3 linear = base.rgb * (ambient + 0.85 * diffuse) + vec3(specular);
   o_color = vec4(encode(linear), alpha);
 }
