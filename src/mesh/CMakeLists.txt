@@ -1,3 +1,4 @@
-# mesh: the plain data gltf/ produces and render/ consumes, and the procedural shapes (GLM only).
+# mesh: the plain data gltf/ produces and render/ consumes, the procedural shapes (GLM only), and the
+# drawing order (meshoptimizer).
 quatview_module(mesh)
-target_link_libraries(mesh PUBLIC glm::glm)
+target_link_libraries(mesh PUBLIC glm::glm PRIVATE meshoptimizer::meshoptimizer)
