@@ -10,3 +10,5 @@ foreach(source IN LISTS BENCH_SOURCES)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   add_dependencies(bench ${name})
 endforeach()
+# vertex_order_bench measures ACMR with meshoptimizer's analyser itself.
+target_link_libraries(vertex_order_bench PRIVATE meshoptimizer::meshoptimizer)
