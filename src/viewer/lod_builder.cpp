@@ -2,14 +2,21 @@
 
 #include <chrono>
 
+#include "mesh/mesh_optimize.h"
+
 namespace qv {
 
-void LodBuilder::start(std::shared_ptr<const MeshData> mesh) {
+void LodBuilder::start(std::shared_ptr<MeshData> mesh) {
   cancel();
   cancel_ = std::make_shared<std::atomic<bool>>(false);  // the old worker may still hold its own flag
   auto flag = cancel_;
-  future_ = std::async(std::launch::async, [mesh = std::move(mesh), flag] {
-    return build_lod_levels(*mesh, {200000, 50000}, flag.get());
+  future_ = std::async(std::launch::async, [mesh = std::move(mesh), flag]() mutable {
+    InteractionMesh out;
+    if (flag->load()) return out;
+    optimize_for_drawing(*mesh);
+    out.levels = build_lod_levels(*mesh, {200000, 50000}, flag.get());
+    if (!flag->load()) out.mesh = std::move(mesh);
+    return out;
   });
 }
 
@@ -20,16 +27,16 @@ void LodBuilder::cancel() {
   future_ = {};
 }
 
-std::optional<LodSet> LodBuilder::poll() {
+std::optional<InteractionMesh> LodBuilder::poll() {
   if (!future_.valid() || future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
   return wait();
 }
 
-std::optional<LodSet> LodBuilder::wait() {
+std::optional<InteractionMesh> LodBuilder::wait() {
   if (!future_.valid()) return std::nullopt;
-  LodSet set = future_.get();
+  InteractionMesh result = future_.get();
   future_ = {};
-  return set;
+  return result;
 }
 
 }  // namespace qv

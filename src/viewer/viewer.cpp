@@ -80,10 +80,15 @@ void Viewer::set_model(MeshData mesh,  // NOLINT(performance-unnecessary-value-p
   set_status(warnings_.empty() ? "" : std::to_string(warnings_.size()) + " warning(s) while loading " + path);
   dirty_ = true;
   // The worker takes the CPU copy; it is freed when the levels are built.
-  if (gl_ready_ && builds_levels_) lod_builder_.start(std::make_shared<const MeshData>(std::move(mesh)));
+  if (gl_ready_ && builds_levels_) lod_builder_.start(std::make_shared<MeshData>(std::move(mesh)));
 }
 
-void Viewer::apply_levels(LodSet levels) {
+void Viewer::apply_levels(InteractionMesh prepared) {
+  if (!prepared.mesh) return;  // cancelled
+  // The same triangles in drawing order: uploaded again, then the levels over its vertices.
+  gpu_mesh_.upload(*prepared.mesh);
+  prepared.mesh.reset();  // the CPU copy goes as soon as it is uploaded
+  const LodSet& levels = prepared.levels;
   for (const LodLevel& level : levels.levels) gpu_mesh_.add_level(level.indices, level.submeshes);
   level_triangles_.clear();
   for (int i = 1; i <= gpu_mesh_.level_count(); ++i) level_triangles_.push_back(gpu_mesh_.triangle_count(i));
@@ -94,7 +99,7 @@ void Viewer::apply_levels(LodSet levels) {
 }
 
 void Viewer::wait_for_levels() {
-  if (std::optional<LodSet> levels = lod_builder_.wait()) apply_levels(std::move(*levels));
+  if (std::optional<InteractionMesh> prepared = lod_builder_.wait()) apply_levels(std::move(*prepared));
 }
 
 void Viewer::set_still_samples(int samples) {
@@ -324,7 +329,7 @@ const CameraSummary* Viewer::active_file_camera() const {
 void Viewer::advance(double t_s) {
   now_s_ = std::max(now_s_, t_s);
   if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
-  if (std::optional<LodSet> levels = lod_builder_.poll()) apply_levels(std::move(*levels));
+  if (std::optional<InteractionMesh> prepared = lod_builder_.poll()) apply_levels(std::move(*prepared));
   if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > status_lifetime_s) set_status("");
 
   if (!flash_.empty() && now_s_ - flash_since_s_ > flash_lifetime_s) {

@@ -208,7 +208,7 @@ class Viewer {
   void update_trackball_geometry(const ScreenRect& viewport);
   void draw_overlay(const ScreenRect& viewport, float line_scale);
   void draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params, float line_scale);
-  void apply_levels(LodSet levels);
+  void apply_levels(InteractionMesh prepared);
   void draw_rings(const MeshDrawParams& base);
   void set_flash(const std::string& text);
   static const char* flash_name(ViewerAction action);  // what a toggle's message calls its setting

@@ -3,7 +3,8 @@
 //   - a frame that repaints only what changed (Viewer::set_framebuffer_kept) ends in the same picture as
 //     one that repaints everything, after drags and panel changes;
 //   - the panels through their cached layer look like the panels drawn straight;
-//   - an interactive frame draws a simplified level at half resolution, and still resembles the still one;
+//   - the mesh reordered for drawing draws the same still picture; an interactive frame draws a simplified
+//     level at half resolution and still resembles the still one;
 //   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased.
 #include <cmath>
 #include <cstdlib>
@@ -149,13 +150,17 @@ TEST_F(FrameLayers, CachedPanelsLookLikePanelsDrawnStraight) {
 TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtHalfResolution) {
   viewer_.set_builds_levels(true);
   viewer_.set_model(make_uv_sphere(400000), "sphere", {}, {});
-  viewer_.wait_for_levels();
-  ASSERT_EQ(viewer_.level_triangles().size(), 2u);  // <= 200k and <= 50k
-  EXPECT_LE(viewer_.level_triangles().back(), 75000u);
   viewer_.settings().show_panels = false;
   viewer_.settings().shading = Shading::flat;
-  frame(0.0, false);
+  viewer_.trackball().set_orientation(glm::angleAxis(0.7f, glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f))));
+  frame(0.0, false);  // the mesh as loaded
+  const std::vector<std::uint8_t> as_loaded = pixels();
+  viewer_.wait_for_levels();                        // the mesh again in drawing order, and its levels
+  ASSERT_EQ(viewer_.level_triangles().size(), 2u);  // <= 200k and <= 50k
+  EXPECT_LE(viewer_.level_triangles().back(), 75000u);
+  frame(0.05, false);
   const std::vector<std::uint8_t> still = pixels();
+  EXPECT_EQ(compare(as_loaded, still).pixels, 0) << "the reordered mesh draws another picture";
   const FrameQuality coarsest = viewer_.interactive_quality().coarsest();
   EXPECT_EQ(coarsest.lod_level, 2);
   EXPECT_EQ(coarsest.samples, 0);
