@@ -18,8 +18,27 @@ in vec4 v_color;
 in vec2 v_texcoord;
 in vec4 v_world_tangent;  // w = +-1 with the file's TANGENT, 0 without
 
-uniform vec4 u_base_color_factor;  // linear RGBA
+// Features as constants in a variant (MeshRenderer compiles one per kind of material: QV_VARIANT and the
+// QV_* values defined after #version): llvmpipe runs every branch of a uniform condition under a mask,
+// so a material pays for the texture paths it does not have unless they are compiled out. Without
+// QV_VARIANT they are uniforms (one program for everything: the transform-feedback tests).
+#ifdef QV_VARIANT
+const bool u_has_texture = QV_HAS_TEXTURE;
+const bool u_pbr = QV_PBR;
+const bool u_has_metallic_roughness = QV_HAS_METALLIC_ROUGHNESS;
+const bool u_has_normal = QV_HAS_NORMAL;
+const bool u_has_occlusion = QV_HAS_OCCLUSION;
+const bool u_has_emissive = QV_HAS_EMISSIVE;
+#else
 uniform bool u_has_texture;
+uniform bool u_pbr;
+uniform bool u_has_metallic_roughness;
+uniform bool u_has_normal;
+uniform bool u_has_occlusion;
+uniform bool u_has_emissive;
+#endif
+
+uniform vec4 u_base_color_factor;  // linear RGBA
 uniform sampler2D u_base_color_texture;
 uniform mat3 u_base_color_transform;  // KHR_texture_transform (identity without it)
 uniform vec3 u_light_dir_world;    // unit, towards the light (flat)
@@ -27,24 +46,19 @@ uniform vec3 u_eye_world;          // camera position, world units
 uniform int u_alpha_mode;          // 0 OPAQUE, 1 MASK, 2 BLEND
 uniform float u_alpha_cutoff;
 
-uniform bool u_pbr;
 uniform bool u_unlit;              // KHR_materials_unlit
 uniform mat3 u_rig_to_world;       // the camera's frame (x right, y up, z towards the viewer) in world
 uniform float u_metallic;
 uniform float u_roughness;
-uniform bool u_has_metallic_roughness;
 uniform sampler2D u_metallic_roughness_texture;  // G roughness, B metallic
 uniform mat3 u_metallic_roughness_transform;
-uniform bool u_has_normal;
 uniform sampler2D u_normal_texture;
 uniform mat3 u_normal_transform;
 uniform float u_normal_scale;
-uniform bool u_has_occlusion;
 uniform sampler2D u_occlusion_texture;  // R
 uniform mat3 u_occlusion_transform;
 uniform float u_occlusion_strength;
 uniform vec3 u_emissive;           // linear, emissive strength included
-uniform bool u_has_emissive;
 uniform sampler2D u_emissive_texture;
 uniform mat3 u_emissive_transform;
 

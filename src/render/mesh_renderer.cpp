@@ -9,46 +9,96 @@
 
 namespace qv {
 
+Expected<void> MeshRenderer::Program::build(const std::string& defines) {
+  if (Expected<void> built = program.build("mesh", {}, defines); !built) return built;
+  u_orientation = program.uniform("u_orientation");
+  u_pivot = program.uniform("u_pivot");
+  u_axis_rotation = program.uniform("u_axis_rotation");
+  u_axis_pivot = program.uniform("u_axis_pivot");
+  u_axis_use_matrix = program.uniform("u_axis_use_matrix");
+  u_axis_matrix = program.uniform("u_axis_matrix");
+  u_view = program.uniform("u_view");
+  u_projection = program.uniform("u_projection");
+  u_eye_world = program.uniform("u_eye_world");
+  u_light_dir_world = program.uniform("u_light_dir_world");
+  u_point_size = program.uniform("u_point_size");
+  u_pbr = program.uniform("u_pbr");
+  u_rig_to_world = program.uniform("u_rig_to_world");
+  material.init(program);
+  return {};
+}
+
+void MeshRenderer::Program::set_params(const MeshDrawParams& params) const {
+  glUniform4fv(u_orientation, 1, glm::value_ptr(quat_as_xyzw(params.orientation)));
+  glUniform3fv(u_pivot, 1, glm::value_ptr(params.pivot));
+  glUniform4fv(u_axis_rotation, 1, glm::value_ptr(quat_as_xyzw(params.axis_rotation)));
+  glUniform3fv(u_axis_pivot, 1, glm::value_ptr(params.axis_pivot));
+  glUniform1i(u_axis_use_matrix, params.axis_as_matrix ? 1 : 0);
+  glUniformMatrix4fv(u_axis_matrix, 1, GL_FALSE, glm::value_ptr(params.axis_matrix));
+  glUniformMatrix4fv(u_view, 1, GL_FALSE, glm::value_ptr(params.view));
+  glUniformMatrix4fv(u_projection, 1, GL_FALSE, glm::value_ptr(params.projection));
+  glUniform3fv(u_eye_world, 1, glm::value_ptr(params.eye_world));
+  glUniform3fv(u_light_dir_world, 1, glm::value_ptr(params.light_dir_world));
+  glUniform1i(u_pbr, params.pbr);  // -1 in a variant: there it is a constant
+  glUniformMatrix3fv(u_rig_to_world, 1, GL_FALSE, glm::value_ptr(params.rig_to_world));
+  glUniform1f(u_point_size, params.point_size);
+}
+
+int MeshRenderer::variant_of(const GpuSubmesh& sub, bool pbr) {
+  return (sub.texture ? 1 : 0) | (sub.metallic_roughness_texture ? 2 : 0) | (sub.normal_texture ? 4 : 0) |
+         (sub.occlusion_texture ? 8 : 0) | (sub.emissive_texture ? 16 : 0) | (pbr ? 32 : 0);
+}
+
+const MeshRenderer::Program& MeshRenderer::variant(int key) const {
+  std::unique_ptr<Program>& slot = variants_[std::size_t(key)];
+  if (!slot) {
+    auto flag = [&](const char* name, int bit) {
+      return std::string("#define ") + name + ((key & bit) ? " true\n" : " false\n");
+    };
+    const std::string defines = "#define QV_VARIANT 1\n" + flag("QV_HAS_TEXTURE", 1) +
+                                flag("QV_HAS_METALLIC_ROUGHNESS", 2) + flag("QV_HAS_NORMAL", 4) +
+                                flag("QV_HAS_OCCLUSION", 8) + flag("QV_HAS_EMISSIVE", 16) + flag("QV_PBR", 32);
+    auto program = std::make_unique<Program>();
+    // A variant that does not build (it cannot when the general program did) draws with the general one.
+    if (!program->build(defines)) return general_;
+    slot = std::move(program);
+  }
+  return *slot;
+}
+
 Expected<void> MeshRenderer::init() {
-  if (Expected<void> built = program_.build("mesh"); !built) return built;
-  u_orientation_ = program_.uniform("u_orientation");
-  u_pivot_ = program_.uniform("u_pivot");
-  u_axis_rotation_ = program_.uniform("u_axis_rotation");
-  u_axis_pivot_ = program_.uniform("u_axis_pivot");
-  u_axis_use_matrix_ = program_.uniform("u_axis_use_matrix");
-  u_axis_matrix_ = program_.uniform("u_axis_matrix");
-  u_view_ = program_.uniform("u_view");
-  u_projection_ = program_.uniform("u_projection");
-  u_eye_world_ = program_.uniform("u_eye_world");
-  u_light_dir_world_ = program_.uniform("u_light_dir_world");
-  u_point_size_ = program_.uniform("u_point_size");
-  u_pbr_ = program_.uniform("u_pbr");
-  u_rig_to_world_ = program_.uniform("u_rig_to_world");
-  material_.init(program_);
+  if (Expected<void> built = general_.build(""); !built) return built;
+  // The variant most models draw with (untextured, PBR), so a shader that does not compile fails here.
+  variants_ = {};
+  auto common = std::make_unique<Program>();
+  if (Expected<void> built = common->build("#define QV_VARIANT 1\n#define QV_HAS_TEXTURE false\n"
+                                           "#define QV_HAS_METALLIC_ROUGHNESS false\n#define QV_HAS_NORMAL false\n"
+                                           "#define QV_HAS_OCCLUSION false\n#define QV_HAS_EMISSIVE false\n"
+                                           "#define QV_PBR true\n");
+      !built)
+    return built;
+  variants_[32] = std::move(common);
   return {};
 }
 
 void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params, int level) const {
   if (mesh.empty()) return;
-  glUseProgram(program_.id());
-  glUniform4fv(u_orientation_, 1, glm::value_ptr(quat_as_xyzw(params.orientation)));
-  glUniform3fv(u_pivot_, 1, glm::value_ptr(params.pivot));
-  glUniform4fv(u_axis_rotation_, 1, glm::value_ptr(quat_as_xyzw(params.axis_rotation)));
-  glUniform3fv(u_axis_pivot_, 1, glm::value_ptr(params.axis_pivot));
-  glUniform1i(u_axis_use_matrix_, params.axis_as_matrix ? 1 : 0);
-  glUniformMatrix4fv(u_axis_matrix_, 1, GL_FALSE, glm::value_ptr(params.axis_matrix));
-  glUniformMatrix4fv(u_view_, 1, GL_FALSE, glm::value_ptr(params.view));
-  glUniformMatrix4fv(u_projection_, 1, GL_FALSE, glm::value_ptr(params.projection));
-  glUniform3fv(u_eye_world_, 1, glm::value_ptr(params.eye_world));
-  glUniform3fv(u_light_dir_world_, 1, glm::value_ptr(params.light_dir_world));
-  glUniform1i(u_pbr_, params.pbr);
-  glUniformMatrix3fv(u_rig_to_world_, 1, GL_FALSE, glm::value_ptr(params.rig_to_world));
+  ++draw_serial_;
+  // The program for a submesh, with this draw's parameters set once per program.
+  auto use = [&](const GpuSubmesh& sub) -> const Program& {
+    const Program& p = variant(variant_of(sub, params.pbr));
+    glUseProgram(p.program.id());
+    if (p.params_serial != draw_serial_) {
+      p.set_params(params);
+      p.params_serial = draw_serial_;
+    }
+    return p;
+  };
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glFrontFace(GL_CCW);
   glCullFace(GL_BACK);
-  glUniform1f(u_point_size_, params.point_size);
   if (mesh.has_points()) glEnable(GL_PROGRAM_POINT_SIZE);
   glBindVertexArray(mesh.vertex_array(level));
   auto draw_submesh = [&](const GpuSubmesh& sub) {
@@ -56,7 +106,7 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params, int l
       glDisable(GL_CULL_FACE);
     else
       glEnable(GL_CULL_FACE);
-    material_.apply(sub);
+    use(sub).material.apply(sub);
     glDrawElements(sub.mode, static_cast<GLsizei>(sub.index_count), mesh.index_type(),
                    reinterpret_cast<const void*>(sub.index_byte_offset));
   };

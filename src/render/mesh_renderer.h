@@ -3,6 +3,8 @@
 // arbitrary-axis demo's rotation may come as a matrix.
 #pragma once
 
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,15 +43,31 @@ class MeshRenderer {
   // without writing depth.
   // `level` > 0 draws a simplified level of the mesh (GpuMesh::add_level), the coarsest past the last.
   void draw(const GpuMesh& mesh, const MeshDrawParams& params, int level = 0) const;
-  const ShaderProgram& program() const { return program_; }
+  // The program with every feature a uniform (mesh.frag without QV_VARIANT).
+  const ShaderProgram& program() const { return general_.program; }
 
  private:
-  ShaderProgram program_;
-  int u_orientation_ = -1, u_pivot_ = -1, u_axis_rotation_ = -1, u_axis_pivot_ = -1;
-  int u_axis_use_matrix_ = -1, u_axis_matrix_ = -1;
-  int u_view_ = -1, u_projection_ = -1, u_eye_world_ = -1, u_light_dir_world_ = -1;
-  int u_point_size_ = -1, u_pbr_ = -1, u_rig_to_world_ = -1;
-  MaterialUniforms material_;
+  // One linked mesh.vert + mesh.frag with its uniform locations.
+  struct Program {
+    ShaderProgram program;
+    int u_orientation = -1, u_pivot = -1, u_axis_rotation = -1, u_axis_pivot = -1;
+    int u_axis_use_matrix = -1, u_axis_matrix = -1;
+    int u_view = -1, u_projection = -1, u_eye_world = -1, u_light_dir_world = -1;
+    int u_point_size = -1, u_pbr = -1, u_rig_to_world = -1;
+    MaterialUniforms material;
+    mutable long long params_serial = -1;  // the draw whose parameters it holds
+    Expected<void> build(const std::string& defines);
+    void set_params(const MeshDrawParams& params) const;
+  };
+  // A variant per kind of material: which textures it has, PBR or flat (mesh.frag's QV_* constants),
+  // compiled when first drawn. Bits: base colour, metallic-roughness, normal, occlusion, emissive, PBR.
+  static constexpr int kVariants = 64;
+  static int variant_of(const GpuSubmesh& sub, bool pbr);
+  const Program& variant(int key) const;
+
+  Program general_;
+  mutable std::array<std::unique_ptr<Program>, kVariants> variants_;
+  mutable long long draw_serial_ = 0;
   mutable std::vector<std::pair<float, int>> blend_order_;  // reused: a frame allocates nothing
 };
 

@@ -1,5 +1,7 @@
 #include "render/shader_program.h"
 
+#include <cstring>
+
 #include <glad/gl.h>
 
 namespace qv {
@@ -27,12 +29,18 @@ std::string info_log(GLuint object, bool is_program) {
   return log;
 }
 
-// The compiled shader, or an error when the file is missing or does not compile.
-Expected<GlShader> compile(GLenum stage, const std::string& file) {
+// The compiled shader, or an error when the file is missing or does not compile. `defines` go right after
+// the #version line, which must come first.
+Expected<GlShader> compile(GLenum stage, const std::string& file, const std::string& defines) {
   const char* source = embedded_shader(file.c_str());
   if (!source) return fail(ErrorKind::no_display, "shaders/" + file + " is not embedded in this build");
   GlShader shader = make_gl_shader(stage);
-  glShaderSource(shader.get(), 1, &source, nullptr);
+  const char* version_end = std::strchr(source, '\n');
+  const std::string text = defines.empty() || !version_end
+                               ? std::string(source)
+                               : std::string(source, version_end + 1) + defines + (version_end + 1);
+  const char* text_ptr = text.c_str();
+  glShaderSource(shader.get(), 1, &text_ptr, nullptr);
   glCompileShader(shader.get());
   GLint ok = GL_FALSE;
   glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
@@ -45,13 +53,14 @@ Expected<GlShader> compile(GLenum stage, const std::string& file) {
 
 }  // namespace
 
-Expected<void> ShaderProgram::build(const std::string& base, const std::vector<std::string>& feedback_varyings) {
+Expected<void> ShaderProgram::build(const std::string& base, const std::vector<std::string>& feedback_varyings,
+                                    const std::string& defines) {
   std::vector<GlShader> stages;
   std::vector<std::pair<GLenum, std::string>> files{{GL_VERTEX_SHADER, base + ".vert"},
                                                     {GL_FRAGMENT_SHADER, base + ".frag"}};
   if (embedded_shader((base + ".geom").c_str())) files.push_back({GL_GEOMETRY_SHADER, base + ".geom"});
   for (const auto& [stage, file] : files) {
-    Expected<GlShader> shader = compile(stage, file);
+    Expected<GlShader> shader = compile(stage, file, defines);
     if (!shader) return fail(shader.error());
     stages.push_back(std::move(*shader));
   }

@@ -18,8 +18,10 @@ class ShaderProgram {
  public:
   // Compiles and links `base`.vert + `base`.frag (+ `base`.geom when embedded); on success replaces the
   // program held. `feedback_varyings`, when given, are captured by transform feedback (interleaved), which
-  // is how tests read the vertex shader's output back.
-  Expected<void> build(const std::string& base, const std::vector<std::string>& feedback_varyings = {});
+  // is how tests read the vertex shader's output back. `defines` ("#define X 1\n" lines) go after each
+  // stage's #version line: variants of one source.
+  Expected<void> build(const std::string& base, const std::vector<std::string>& feedback_varyings = {},
+                       const std::string& defines = "");
 
   unsigned id() const { return program_.get(); }
   // Looked up once after linking; -1 for a uniform the driver optimised away.
