@@ -55,14 +55,14 @@ struct LodSet {
 
 // Levels at or below each target triangle count, built in cascade (each from the previous level, which is
 // faster than from the full mesh). A target is skipped when the mesh or the previous level has at most
-// 1.25 times its triangles, so a mesh of at most 62,500 triangles gets no levels with the default targets
+// 1.25 times its triangles, so a mesh of at most 15,625 triangles gets no levels with the default targets
 // ("few enough"). Each submesh gets a share of the target proportional to its share of the triangles. A
 // level is dropped (and the note says why) when it stays above 1.5 times its target, is not at least 1.25
 // times smaller than what it was made from, or would have no triangles; the next target is then tried
 // from the last level kept. `cancel` is read between submeshes and levels; once it is true the result is
 // an empty set (note "cancelled"). The 1M-triangle sphere takes ~0.7 s and ~130 MB more at the peak,
 // most of both inside meshoptimizer (tests/bench/mesh_lod_bench.cpp).
-LodSet build_lod_levels(const MeshData& mesh, const std::vector<std::size_t>& targets = {200000, 50000},
+LodSet build_lod_levels(const MeshData& mesh, const std::vector<std::size_t>& targets = {200000, 50000, 12500},
                         const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace qv

@@ -14,7 +14,7 @@ void LodBuilder::start(std::shared_ptr<MeshData> mesh) {
     InteractionMesh out;
     if (flag->load()) return out;
     optimize_for_drawing(*mesh);
-    out.levels = build_lod_levels(*mesh, {200000, 50000}, flag.get());
+    out.levels = build_lod_levels(*mesh, {200000, 50000, 12500}, flag.get());
     if (!flag->load()) out.mesh = std::move(mesh);
     return out;
   });

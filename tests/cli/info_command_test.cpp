@@ -47,7 +47,7 @@ TEST(InfoCommand, TextReportOfBox) {
   EXPECT_TRUE(err.empty());
 }
 
-// A sphere of 300,000 triangles gets both default levels (at most 1.5 times 200,000 and 50,000).
+// A sphere of 300,000 triangles gets the three default levels (at most 1.5 times 200,000, 50,000 and 12,500).
 TEST(InfoCommand, BigModelReportsItsInteractionLevels) {
   const std::string path = ::testing::TempDir() + "quatview_info_sphere.glb";
   std::ostringstream generated, generate_err;
@@ -65,12 +65,15 @@ TEST(InfoCommand, BigModelReportsItsInteractionLevels) {
   const JsonValue* interaction = parsed->find("interaction");
   ASSERT_TRUE(interaction && interaction->find("lod_triangles") && interaction->find("note")) << out;
   const std::vector<JsonValue>& triangles = interaction->find("lod_triangles")->array;
-  ASSERT_EQ(triangles.size(), 2u) << out;
+  ASSERT_EQ(triangles.size(), 3u) << out;
   EXPECT_GT(triangles[0].number, 0);
   EXPECT_LE(triangles[0].number, 300'000);
   EXPECT_GT(triangles[1].number, 0);
   EXPECT_LE(triangles[1].number, 75'000);
   EXPECT_LT(triangles[1].number, triangles[0].number);
+  EXPECT_GT(triangles[2].number, 0);
+  EXPECT_LE(triangles[2].number, 18'750);
+  EXPECT_LT(triangles[2].number, triangles[1].number);
   EXPECT_EQ(interaction->find("note")->string.rfind("LOD ", 0), 0u) << out;
   std::remove(path.c_str());
 }

@@ -283,11 +283,13 @@ void expect_sphere_levels(std::size_t requested, const std::vector<std::size_t>&
 }
 
 TEST(MeshLod, MillionTriangleSphereGetsBothLevelsCloseToTheTrueSphere) {
-  expect_sphere_levels(1'000'000, {200'000, 50'000});
+  expect_sphere_levels(1'000'000, {200'000, 50'000, 12'500});
 }
 
 // 201,600 triangles are within 1.25 times 200,000: only the 50,000 level is made.
-TEST(MeshLod, TwoHundredThousandTriangleSphereGetsTheSmallLevelOnly) { expect_sphere_levels(200'000, {50'000}); }
+TEST(MeshLod, TwoHundredThousandTriangleSphereGetsTheSmallerLevelsOnly) {
+  expect_sphere_levels(200'000, {50'000, 12'500});
+}
 
 // meshoptimizer 0.18 turns ~1.5% of the sphere's triangles over where it folds the surface. Culled (the
 // tests above) they do not show; a double-sided material draws them lit from behind, in 0.05-0.1% of the
@@ -297,7 +299,7 @@ TEST(MeshLod, DoubleSidedSphereShowsAlmostNoBackFaces) {
   MeshData sphere = make_uv_sphere(200'000);
   sphere.materials[0].double_sided = true;
   const LodSet set = build_lod_levels(sphere);
-  expect_targets_met(sphere, set, {50'000});
+  expect_targets_met(sphere, set, {50'000, 12'500});
   for (const LodLevel& level : set.levels) {
     const MeshData drawn = level_mesh(sphere, level);
     EXPECT_EQ(facing_inward(drawn), 0u);
@@ -332,8 +334,8 @@ TEST(MeshLod, FewTrianglesGetNoLevels) {
   const LodSet set = build_lod_levels(sphere);
   EXPECT_TRUE(set.levels.empty());
   EXPECT_EQ(set.note, "full mesh (1,088 triangles: few enough)");
-  // 60,000 triangles are within 1.25 times the smaller default target too
-  EXPECT_TRUE(build_lod_levels(make_uv_sphere(60'000)).levels.empty());
+  // 15,000 triangles are within 1.25 times the smallest default target too
+  EXPECT_TRUE(build_lod_levels(make_uv_sphere(15'000)).levels.empty());
 }
 
 // --- What must not break ---

@@ -3,7 +3,7 @@
 //   - a frame that repaints only what changed (Viewer::set_framebuffer_kept) ends in the same picture as
 //     one that repaints everything, after drags and panel changes;
 //   - the panels through their cached layer look like the panels drawn straight;
-//   - the mesh reordered for drawing draws the same still picture; an interactive frame draws a simplified
+//   - the mesh reordered for drawing draws the same still picture; an interactive frame draws the coarsest
 //     level at half resolution and still resembles the still one;
 //   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased.
 #include <cmath>
@@ -156,13 +156,13 @@ TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtHalfResolution) {
   frame(0.0, false);  // the mesh as loaded
   const std::vector<std::uint8_t> as_loaded = pixels();
   viewer_.wait_for_levels();                        // the mesh again in drawing order, and its levels
-  ASSERT_EQ(viewer_.level_triangles().size(), 2u);  // <= 200k and <= 50k
-  EXPECT_LE(viewer_.level_triangles().back(), 75000u);
+  ASSERT_EQ(viewer_.level_triangles().size(), 3u);  // <= 200k, <= 50k and <= 12.5k
+  EXPECT_LE(viewer_.level_triangles().back(), 18750u);
   frame(0.05, false);
   const std::vector<std::uint8_t> still = pixels();
   EXPECT_EQ(compare(as_loaded, still).pixels, 0) << "the reordered mesh draws another picture";
   const FrameQuality coarsest = viewer_.interactive_quality().coarsest();
-  EXPECT_EQ(coarsest.lod_level, 2);
+  EXPECT_EQ(coarsest.lod_level, 3);
   EXPECT_EQ(coarsest.samples, 0);
   EXPECT_EQ(coarsest.scale, 0.5f);
   viewer_.set_frame_quality(coarsest);
