@@ -11,6 +11,7 @@ void InteractiveQuality::reset(int lod_levels, int still_samples) {
   const int coarsest = std::max(lod_levels, 0);
   if (still_samples_ > 1) steps_.push_back({coarsest, 0, 1.0f, true});
   steps_.push_back({coarsest, 0, 0.75f, true});
+  steps_.push_back({coarsest, 0, 0.5f, true});
   steps_.push_back({coarsest, 0, kMinScale, true});
   step_ = 0;
   fast_run_ = 0;

@@ -28,7 +28,7 @@ class InteractiveQuality {
   static constexpr double kSlowMs = 15.0;
   static constexpr double kFastMs = 6.5;
   static constexpr int kFastFrames = 8;
-  static constexpr float kMinScale = 0.5f;
+  static constexpr float kMinScale = 0.35f;
 
   // The steps for a model with `lod_levels` simplified levels, a still frame of `still_samples`; back to
   // the full picture until frames are measured.

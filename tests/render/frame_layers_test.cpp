@@ -4,7 +4,7 @@
 //     one that repaints everything, after drags and panel changes;
 //   - the panels through their cached layer look like the panels drawn straight;
 //   - the mesh reordered for drawing draws the same still picture; an interactive frame draws the coarsest
-//     level at half resolution and still resembles the still one;
+//     level at 0.35 of the resolution and still resembles the still one;
 //   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased.
 #include <cmath>
 #include <cstdlib>
@@ -147,7 +147,7 @@ TEST_F(FrameLayers, CachedPanelsLookLikePanelsDrawnStraight) {
   ui.shutdown();
 }
 
-TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtHalfResolution) {
+TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtAThirdOfTheResolution) {
   viewer_.set_builds_levels(true);
   viewer_.set_model(make_uv_sphere(400000), "sphere", {}, {});
   viewer_.settings().show_panels = false;
@@ -164,7 +164,7 @@ TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtHalfResolution) {
   const FrameQuality coarsest = viewer_.interactive_quality().coarsest();
   EXPECT_EQ(coarsest.lod_level, 3);
   EXPECT_EQ(coarsest.samples, 0);
-  EXPECT_EQ(coarsest.scale, 0.5f);
+  EXPECT_EQ(coarsest.scale, 0.35f);
   viewer_.set_frame_quality(coarsest);
   frame(0.1, false);
   EXPECT_TRUE(viewer_.scene_drawn());

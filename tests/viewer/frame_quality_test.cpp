@@ -10,7 +10,7 @@ namespace {
 TEST(InteractiveQuality, StepsDropLevelsThenSamplesThenResolution) {
   InteractiveQuality q;
   q.reset(2, 4);
-  ASSERT_EQ(q.step_count(), 6);
+  ASSERT_EQ(q.step_count(), 7);
   // Walk the steps by measuring slow frames (each over the limit moves one step, twice as slow two).
   std::vector<FrameQuality> steps{q.interactive()};
   for (int i = 1; i < q.step_count(); ++i) {
@@ -23,18 +23,19 @@ TEST(InteractiveQuality, StepsDropLevelsThenSamplesThenResolution) {
   EXPECT_EQ(steps[3], (FrameQuality{2, 0, 1.0f, true}));
   EXPECT_EQ(steps[4], (FrameQuality{2, 0, 0.75f, true}));
   EXPECT_EQ(steps[5], (FrameQuality{2, 0, 0.5f, true}));
-  EXPECT_EQ(q.coarsest(), steps[5]);
+  EXPECT_EQ(steps[6], (FrameQuality{2, 0, 0.35f, true}));
+  EXPECT_EQ(q.coarsest(), steps[6]);
   EXPECT_EQ(q.still(), (FrameQuality{0, 4, 1.0f, false}));
   q.report_interactive(1000.0);  // no step past the coarsest
-  EXPECT_EQ(q.interactive(), steps[5]);
+  EXPECT_EQ(q.interactive(), steps[6]);
 }
 
 TEST(InteractiveQuality, WithoutLevelsOrSamplesOnlyResolutionIsLeft) {
   InteractiveQuality q;
   q.reset(0, 0);  // a small model, headless
-  ASSERT_EQ(q.step_count(), 3);
+  ASSERT_EQ(q.step_count(), 4);
   EXPECT_EQ(q.interactive(), (FrameQuality{0, 0, 1.0f, true}));
-  EXPECT_EQ(q.coarsest(), (FrameQuality{0, 0, 0.5f, true}));
+  EXPECT_EQ(q.coarsest(), (FrameQuality{0, 0, 0.35f, true}));
 }
 
 TEST(InteractiveQuality, AFrameTwiceTooSlowJumpsTwoStepsAndFastFramesComeBackOneAtATime) {
