@@ -184,9 +184,10 @@ class FrameScene {
     // One frame first: the trackball learns the viewport and its ball there, so the press starts a drag.
     viewer_.frame(0.0, kSize, kSize);
     viewer_.handle(pointer_event(qv::InputEvent::Type::press, drag_point(0), 0.0));
-    // A few frames of each, so shader variants are compiled, ImGui's layout has settled and every buffer
-    // has reached its size before anything is timed or counted.
-    for (int k = 0; k < 5; ++k) {
+    // Twenty frames of each, so shader variants are compiled (llvmpipe compiles some only after a few
+    // frames: its own C++ allocations would count), ImGui's layout has settled and every buffer has
+    // reached its size before anything is timed or counted.
+    for (int k = 0; k < 20; ++k) {
       bare_frame();
       interactive_frame();
     }
