@@ -95,6 +95,7 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   if (gl_error) return fail(*gl_error);
   // The interactive frame's simplified levels are built as the window builds them, and waited for.
   viewer->set_builds_levels(options.interactive_frame);
+  viewer->set_scene_layers(false);  // a still picture: straight into OSMesa's buffer
   viewer->set_model(std::move(loaded->mesh), model_path, loaded->warnings, loaded->summary);
   if (options.interactive_frame) {
     viewer->wait_for_levels();

@@ -156,8 +156,12 @@ void WindowSession::end_frame() {
     } else {
       stats_.still.add(frame_ms);
       viewer_.interactive_quality().report_still(frame_ms);
-      if (motion_since_still_ && motion_end_s >= 0.0) stats_.still_after_input.add((end_s - motion_end_s) * 1000.0);
-      motion_since_still_ = false;
+      if (viewer_.in_motion(frame_start_s_)) {
+        motion_since_still_ = true;  // interactive frames are off: still frames while it moves
+      } else {
+        if (motion_since_still_ && motion_end_s >= 0.0) stats_.still_after_input.add((end_s - motion_end_s) * 1000.0);
+        motion_since_still_ = false;
+      }
     }
   } else if (!viewer_.frame_quality().interactive && motion_since_still_) {
     // The interactive picture already was the still one (a small model): it counts as shown now.

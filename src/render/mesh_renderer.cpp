@@ -60,14 +60,22 @@ const MeshRenderer::Program& MeshRenderer::variant(int key) const {
                                 flag("QV_HAS_OCCLUSION", 8) + flag("QV_HAS_EMISSIVE", 16) + flag("QV_PBR", 32);
     auto program = std::make_unique<Program>();
     // A variant that does not build (it cannot when the general program did) draws with the general one.
-    if (!program->build(defines)) return general_;
+    if (!program->build(defines)) return general();
     slot = std::move(program);
   }
   return *slot;
 }
 
+const MeshRenderer::Program& MeshRenderer::general() const {
+  if (!general_) {
+    general_ = std::make_unique<Program>();
+    (void)general_->build("");  // as valid as the variant init() built from the same source
+  }
+  return *general_;
+}
+
 Expected<void> MeshRenderer::init() {
-  if (Expected<void> built = general_.build(""); !built) return built;
+  general_.reset();
   // The variant most models draw with (untextured, PBR), so a shader that does not compile fails here.
   variants_ = {};
   auto common = std::make_unique<Program>();

@@ -43,8 +43,9 @@ class MeshRenderer {
   // without writing depth.
   // `level` > 0 draws a simplified level of the mesh (GpuMesh::add_level), the coarsest past the last.
   void draw(const GpuMesh& mesh, const MeshDrawParams& params, int level = 0) const;
-  // The program with every feature a uniform (mesh.frag without QV_VARIANT).
-  const ShaderProgram& program() const { return general_.program; }
+  // The program with every feature a uniform (mesh.frag without QV_VARIANT), built when first asked for:
+  // nothing draws with it unless a variant fails to build.
+  const ShaderProgram& program() const { return general().program; }
 
  private:
   // One linked mesh.vert + mesh.frag with its uniform locations.
@@ -64,8 +65,9 @@ class MeshRenderer {
   static constexpr int kVariants = 64;
   static int variant_of(const GpuSubmesh& sub, bool pbr);
   const Program& variant(int key) const;
+  const Program& general() const;
 
-  Program general_;
+  mutable std::unique_ptr<Program> general_;
   mutable std::array<std::unique_ptr<Program>, kVariants> variants_;
   mutable long long draw_serial_ = 0;
   mutable std::vector<std::pair<float, int>> blend_order_;  // reused: a frame allocates nothing

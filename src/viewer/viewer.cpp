@@ -451,9 +451,25 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
   key.add(camera_view_.view).add(camera_view_.eye).add(camera_state_.tilt);
   key.add_all(ghosts_).add_all(rings_).add_all(axis_lines_.vertices).add_all(world_lines_.vertices);
   key.add_all(screen_lines_.vertices);
+  // A headless still picture draws straight into the framebuffer: one frame has nothing to show again,
+  // and llvmpipe compiles its copy shader anew in every process (~30 ms).
+  const bool direct = !scene_layers_ && quality.samples <= 1 && scale == 1.0f;
+  if (direct) {
+    draw_scene(view_px, layer_size, params, scale, false);
+    scene_layer_.invalidate();
+    scene_drawn_ = true;
+    ++scene_draws_;
+    world_lines_.clear();
+    shown_interactive_ = quality.interactive;
+    repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
+    repainted_size_ = {0, 0};  // the next frame through the layer repaints everything
+    framebuffer_kept_ = false;
+    damage_.clear();
+    return;
+  }
   if (pick_pending_ || !scene_layer_.valid() || key.value() != scene_key_) {
     // Lines keep their width on screen when the scene is drawn smaller and stretched.
-    draw_scene(view_px, layer_size, params, scale);
+    draw_scene(view_px, layer_size, params, scale, true);
     scene_key_ = key.value();
     scene_drawn_ = true;
     ++scene_draws_;
@@ -489,16 +505,16 @@ void Viewer::repaint_all(glm::ivec2 framebuffer_size) {
   scene_layer_.present(framebuffer_size, repainted_.front());
 }
 
-void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params,
-                        float line_scale) {
+void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params, float line_scale,
+                        bool into_layer) {
   const FrameQuality quality = pick_pending_ ? FrameQuality{} : quality_;
-  scene_layer_.begin(layer_size, quality.samples);
+  if (into_layer) scene_layer_.begin(layer_size, quality.samples);
   begin_frame(layer_size, settings_.background);
   // A window of a pixel or two (or a viewport the panels squeezed to nothing) shows only the background.
   const ScreenRect view = viewport();
   if (view_px.w < 2 || view_px.h < 2 || window_size_.x < 2 || window_size_.y < 2) {
     pick_pending_ = false;
-    scene_layer_.end();
+    if (into_layer) scene_layer_.end();
     return;
   }
   set_draw_region(view_px);
@@ -530,7 +546,7 @@ void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const M
   line_renderer_.draw(world_lines_, camera_view_.projection * camera_view_.view, false, 2.0f * line_scale);
   if (settings_.show_overlay) draw_overlay(view, line_scale);
   reset_draw_region(layer_size);
-  scene_layer_.end();
+  if (into_layer) scene_layer_.end();
 }
 
 void Viewer::draw_rings(const MeshDrawParams& base) {

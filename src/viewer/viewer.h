@@ -120,6 +120,9 @@ class Viewer {
   const FrameQuality& frame_quality() const { return quality_; }
   // The window's still frames are multisampled (4); headless pictures are not.
   void set_still_samples(int samples);
+  // Off (a headless picture): a frame without multisampling at full resolution draws straight into the
+  // framebuffer instead of through the scene layer. On by default.
+  void set_scene_layers(bool on) { scene_layers_ = on; }
   InteractiveQuality& interactive_quality() { return interactive_quality_; }
   // How long the picture must rest before the still frame replaces the interactive one.
   static constexpr double still_delay_s = 0.1;
@@ -207,7 +210,8 @@ class Viewer {
   void apply_model_result(Expected<LoadedModel> result, const std::string& path);
   void update_trackball_geometry(const ScreenRect& viewport);
   void draw_overlay(const ScreenRect& viewport, float line_scale);
-  void draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params, float line_scale);
+  void draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params, float line_scale,
+                  bool into_layer);
   void apply_levels(InteractionMesh prepared);
   void draw_rings(const MeshDrawParams& base);
   void set_flash(const std::string& text);
@@ -235,6 +239,7 @@ class Viewer {
   std::string levels_note_;
   SceneLayer scene_layer_;
   bool framebuffer_kept_ = false;
+  bool scene_layers_ = true;
   std::vector<PixelRect> damage_, repainted_;
   glm::ivec2 repainted_size_{0};
   PixelRect repainted_view_;
