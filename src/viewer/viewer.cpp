@@ -468,7 +468,8 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
     return;
   }
   if (pick_pending_ || !scene_layer_.valid() || key.value() != scene_key_) {
-    // Lines keep their width on screen when the scene is drawn smaller and stretched.
+    // Lines keep their width on screen when the scene is drawn smaller and stretched (at least a pixel
+    // of the layer: thinner ones break up).
     draw_scene(view_px, layer_size, params, scale, true);
     scene_key_ = key.value();
     scene_drawn_ = true;
@@ -542,8 +543,9 @@ void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const M
     mesh_renderer_.draw(gpu_mesh_, g, quality.lod_level);
   }
   draw_rings(params);
-  line_renderer_.draw(axis_lines_, view_projection, false, 2.0f * line_scale);
-  line_renderer_.draw(world_lines_, camera_view_.projection * camera_view_.view, false, 2.0f * line_scale);
+  line_renderer_.draw(axis_lines_, view_projection, false, std::max(2.0f * line_scale, 1.0f));
+  line_renderer_.draw(world_lines_, camera_view_.projection * camera_view_.view, false,
+                      std::max(2.0f * line_scale, 1.0f));
   if (settings_.show_overlay) draw_overlay(view, line_scale);
   reset_draw_region(layer_size);
   if (into_layer) scene_layer_.end();
@@ -584,7 +586,7 @@ void Viewer::draw_overlay(const ScreenRect& view, float line_scale) {
   // so the projection spans it.
   glm::mat4 to_clip =
       glm::ortho(view.x, view.x + std::max(view.w, 1.0f), view.y + std::max(view.h, 1.0f), view.y, -1.0f, 1.0f);
-  line_renderer_.draw(screen_lines_, to_clip, false, 1.5f * line_scale);
+  line_renderer_.draw(screen_lines_, to_clip, false, std::max(1.5f * line_scale, 1.0f));
 }
 
 void Viewer::set_flash(const std::string& text) {
