@@ -77,6 +77,9 @@ class FieldWidths : public ::testing::TestWithParam<float> {
  protected:
   void SetUp() override {
     ImGui::CreateContext();
+    // No imgui.ini: ctest runs the two scales at once in one folder, and one would read the file while
+    // the other writes it.
+    ImGui::GetIO().IniFilename = nullptr;
     const float scale = GetParam();
     ImFontConfig font;
     font.SizePixels = 13.0f * scale;
