@@ -52,7 +52,7 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     ImGui::TextDisabled("%s triangles", line);
   } else if (!m.path.empty() && !m.levels_note.empty()) {
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("moving: the full mesh (%s)", m.levels_note.c_str());
+    ImGui::TextDisabled("moving: %s", m.levels_note.c_str());  // "full mesh (why)"
     ImGui::PopTextWrapPos();
   }
   if (!m.cameras.empty()) {
