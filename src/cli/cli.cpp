@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/compare_command.h"
 #include "cli/generate_command.h"
 #include "cli/info_command.h"
 #include "cli/render_command.h"
@@ -21,6 +22,7 @@ int dispatch(const std::string& command, const std::vector<std::string>& rest) {
   if (command == "rotation") return run_rotation_command(rest, std::cout, std::cerr);
   if (command == "info") return run_info_command(rest, std::cout, std::cerr);
   if (command == "generate") return run_generate_command(rest, std::cout, std::cerr);
+  if (command == "compare") return run_compare_command(rest, std::cout, std::cerr);
   std::cerr << "quatview: unknown command " << quoted_printable(command) << " (see quatview --help)\n";
   return 2;
 }
@@ -49,7 +51,7 @@ int run_cli(int argc, char** argv) {
 bool is_subcommand(int argc, char** argv) {
   if (argc < 2) return false;
   std::string first = argv[1];
-  return first == "render" || first == "rotation" || first == "info" || first == "generate";
+  return first == "render" || first == "rotation" || first == "info" || first == "generate" || first == "compare";
 }
 
 }  // namespace qv

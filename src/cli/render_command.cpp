@@ -3,6 +3,8 @@
 #include <optional>
 
 #include "cli/arg_parse.h"
+#include "cli/render_reference.h"
+#include "cli/render_sequence.h"
 #include "fileio/atomic_file.h"
 #include "fileio/distinct_files.h"
 #include "hosts/headless_render.h"
@@ -16,37 +18,48 @@
 namespace qv {
 namespace {
 
+// The options of a render as a test of a model (render_reference.h) and of picture sequences
+// (render_sequence.h), before --help.
+ArgumentSpec with_test_options(ArgumentSpec spec) {
+  for (const std::vector<OptionSpec>* more : {&render_reference_options(), &render_sequence_options()})
+    spec.options.insert(spec.options.end() - 1, more->begin(), more->end());
+  return spec;
+}
+
 // The options: what parse_arguments accepts and what --help lists.
 const ArgumentSpec& render_arguments() {
-  static const ArgumentSpec spec{
-      {{"--output", "-o", 1, "FILE.png", "where to write the picture (required)"},
-       {"--size", "", 1, "WxH", "picture size in pixels (default 800x600)"},
-       {"--orientation", "", 1, "SPEC",
-        "model orientation, any `quatview rotation` SPEC, e.g. quat:w,x,y,z,\n"
-        "axis:x,y,z:DEG, euler:ZXY:30,20,10 (default: identity, front facing you)"},
-       {"--zoom", "", 1, "F", "camera zoom factor (default 1; the model's bounding sphere fills the view)"},
-       {"--overlay", "", 0, "", "draw the trackball overlay (ball silhouette, Bell's seam, drag arc)"},
-       {"--shading", "", 1, "pbr|flat",
-        "pbr (default): metallic-roughness materials under a studio rig and\n"
-        "environment; flat: base colour, one light (the teaching shading)"},
-       {"--camera", "", 1, "N", "look through the model file's camera N (quatview info lists them)"},
-       {"--frame", "", 1, "still|interactive",
-        "still (default): the full picture; interactive: what the window draws while\n"
-        "the model moves, at its coarsest (the smallest simplified mesh, 0.35 of the\n"
-        "resolution stretched)"},
-       {"--ui", "", 0, "", "draw the panels too"},
-       {"--panels", "", 1, "FILE.ini", "with --ui: start from this imgui.ini (open panels, panel choices); read only"},
-       {"--content-scale", "", 1, "S", "with --ui: HiDPI content scale 1 or 2 (fonts and panels scale; default 1)"},
-       {"--script", "", 1, "FILE.jsonl", "replay an event script (see docs/event-script.md) before drawing"},
-       {"--state-out", "", 1, "FILE.json", "write the trackball's final state (orientation in every representation)"},
-       {"--help", "-h", 0, "", "this text"}},
-      /*single_dash_options=*/true,
-      /*last_wins=*/true};
+  static const ArgumentSpec spec = with_test_options(
+      {{{"--output", "-o", 1, "FILE.png", "where to write the picture (required)"},
+        {"--size", "", 1, "WxH", "picture size in pixels (default 800x600)"},
+        {"--orientation", "", 1, "SPEC",
+         "model orientation, any `quatview rotation` SPEC, e.g. quat:w,x,y,z,\n"
+         "axis:x,y,z:DEG, euler:ZXY:30,20,10 (default: identity, front facing you)"},
+        {"--zoom", "", 1, "F", "camera zoom factor (default 1; the model's bounding sphere fills the view)"},
+        {"--overlay", "", 0, "", "draw the trackball overlay (ball silhouette, Bell's seam, drag arc)"},
+        {"--shading", "", 1, "pbr|flat",
+         "pbr (default): metallic-roughness materials under a studio rig and\n"
+         "environment; flat: base colour, one light (the teaching shading)"},
+        {"--camera", "", 1, "N", "look through the model file's camera N (quatview info lists them)"},
+        {"--frame", "", 1, "still|interactive",
+         "still (default): the full picture; interactive: what the window draws while\n"
+         "the model moves, at its coarsest (the smallest simplified mesh, 0.35 of the\n"
+         "resolution stretched)"},
+        {"--ui", "", 0, "", "draw the panels too"},
+        {"--panels", "", 1, "FILE.ini", "with --ui: start from this imgui.ini (open panels, panel choices); read only"},
+        {"--content-scale", "", 1, "S", "with --ui: HiDPI content scale 1 or 2 (fonts and panels scale; default 1)"},
+        {"--script", "", 1, "FILE.jsonl", "replay an event script (see docs/event-script.md) before drawing"},
+        {"--state-out", "", 1, "FILE.json", "write the trackball's final state (orientation in every representation)"},
+        {"--help", "-h", 0, "", "this text"}},
+       /*single_dash_options=*/true,
+       /*last_wins=*/true});
   return spec;
 }
 
 std::string usage() {
   return "usage: quatview render MODEL -o OUT.png [options]\n"
+         "       quatview render MODEL --script S.jsonl --reference REF.png --reference-trace REF.jsonl [options]\n"
+         "       quatview render MODEL --script S.jsonl --every MS -o 'out_{frame:04}.png' [options]\n"
+         "       quatview render MODEL --turntable N -o 'out_{frame:04}.png' [options]\n"
          "\n"
          "Draws MODEL (.gltf or .glb) headless (Mesa OSMesa, no display needed) and writes an RGBA PNG.\n"
          "\n"
@@ -54,11 +67,14 @@ std::string usage() {
          options_help(render_arguments()) +
          "\n"
          "The picture is at most 16384 pixels per side and 2^26 pixels in all (also for a script's size line).\n"
-         "Outputs are written atomically and must not be the model, the script or each other.\n"
+         "Outputs are written atomically and must not be the model, the script, a reference or each other.\n"
+         "\n" +
+         render_reference_help() + "\n" + render_sequence_help() +
          "\n"
-         "exit status: 0 written, 1 no OpenGL (OSMesa missing), 2 bad arguments or input (a model that fails\n"
-         "to load, a malformed script), 3 an output (the PNG, STATE.json or standard output) could not be\n"
-         "written\n";
+         "exit status: 0 written (with a reference: every comparison matches), 1 no OpenGL (OSMesa missing),\n"
+         "2 bad arguments or input (a model that fails to load, a malformed script, a reference that is\n"
+         "missing, not a PNG or of another size, a malformed trace, too many pictures), 3 an output (a PNG,\n"
+         "a trace, STATE.json or standard output) could not be written, 4 a comparison found a difference\n";
 }
 
 struct RenderArgs {
@@ -155,20 +171,40 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
     a.content_scale = *v == "2" ? 2.0f : 1.0f;
   }
   if (a.model.empty()) return usage_error(err, "missing MODEL");
-  if (a.output.empty()) return usage_error(err, "missing -o OUT.png");
+  const Expected<RenderReference> reference = parse_render_reference(given, !a.script.empty());
+  if (!reference) return usage_error(err, reference.error().message);
+  const Expected<std::optional<RenderSequence>> sequence = parse_render_sequence(given, a.output, !a.script.empty());
+  if (!sequence) return usage_error(err, sequence.error().message);
+  if (*sequence && (reference->compares() || reference->needs_trace()))
+    return usage_error(err, "a sequence (--every, --turntable) takes no --reference, --reference-trace or --trace");
+  if (a.output.empty() && !reference->compares() && reference->trace.empty())
+    return usage_error(err, "missing -o OUT.png");
   if (!a.panels.empty() && !a.ui) return usage_error(err, "--panels needs --ui");
+  if (*sequence && (*sequence)->every_ms > 0.0 && a.ui)
+    return usage_error(err, "--every draws without the panels (they would move the 3D viewport mid-replay)");
 
   // Before anything is read: no output may be an input or another output (`render M -o M` would turn the
   // model into a PNG), and each output must be a regular file or a new one in an existing folder.
   std::vector<NamedFile> inputs{{"the model", a.model}};
   if (!a.script.empty()) inputs.push_back({"--script", a.script});
-  std::vector<NamedFile> outputs{{"-o", a.output}};
+  std::vector<NamedFile> outputs;
+  if (!a.output.empty() && !*sequence) outputs.push_back({"-o", a.output});
   if (!a.state_out.empty()) outputs.push_back({"--state-out", a.state_out});
+  add_reference_files(*reference, inputs, outputs);
   if (Expected<void> distinct = check_distinct_files(inputs, outputs); !distinct)
     return usage_error(err, distinct.error().message);
   for (const NamedFile& output : outputs)
     if (Expected<std::string> target = check_output_path(output.path); !target)
       return output_error(err, output.role + ": " + target.error().message);
+  std::vector<std::string> sequence_files;
+  if (*sequence) {
+    Expected<std::vector<std::string>> paths = sequence_paths(**sequence, a.script, inputs, outputs);
+    if (!paths) {
+      err << "quatview render: " << printable(paths.error().message, 1024) << "\n";
+      return exit_code_of(paths.error().kind);
+    }
+    sequence_files = std::move(*paths);
+  }
 
   // Arguments are valid and a render is about to allocate: restart once with huge pages (see the header).
   std::vector<std::string> command_args{"render"};
@@ -189,6 +225,13 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   options.state_out_path = a.state_out;
   options.panels_ini_path = a.panels;
   options.content_scale = a.content_scale;
+  options.trace = reference->needs_trace();
+  if (*sequence) return run_render_sequence(**sequence, sequence_files, a.model, options, out, err);
+  const Expected<LoadedReferences> references = load_references(*reference);
+  if (!references) {
+    err << "quatview render: " << printable(references.error().message, 1024) << "\n";
+    return exit_code_of(references.error().kind);
+  }
   const Expected<HeadlessPicture> picture = render_headless(a.model, options);
   if (!picture) {
     err << "quatview render: " << printable(picture.error().message, 1024) << "\n";
@@ -196,6 +239,8 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   }
   for (const std::string& warning : picture->warnings)
     err << "quatview render: warning: " << printable(warning, 1024) << "\n";
+  if (reference->compares() || !reference->trace.empty())
+    return finish_render_reference(*reference, *references, a.output, *picture, out, err);
   if (Expected<void> written = write_png(a.output, picture->image); !written)
     return output_error(err, written.error().message);
   out << a.output << "\n";

@@ -1,6 +1,7 @@
 // error.h: the one result type of every fallible call in quatview: Expected<T> is a T, or an Error that
 // says in one sentence what is wrong and, in its kind, which exit code the command line gives for it
-// (README: 1 no display or OpenGL, 2 bad arguments or input, 3 output not written). It is
+// (README: 1 no display or OpenGL, 2 bad arguments or input, 3 output not written; 4, a
+// comparison that differs, is not an error). It is
 // tl::expected (Debian's libexpected-dev), the proposal that became C++23's std::expected, so the same
 // code reads the same once the project moves to C++23.
 #pragma once
@@ -37,6 +38,10 @@ inline tl::unexpected<Error> fail_with_prefix(const std::string& prefix, Error e
   error.message = prefix + error.message;
   return tl::unexpected<Error>(std::move(error));
 }
+
+// The exit code of a comparison that ran and found a difference (`quatview compare`, `render --reference`,
+// `--reference-trace`): not an error, the answer "differs"; 2 stays bad input (a missing reference).
+constexpr int exit_code_differs = 4;
 
 // The process exit code for an error of this kind (0 is success, never an error's).
 constexpr int exit_code_of(ErrorKind kind) {

@@ -184,8 +184,9 @@ bool AtomicFile::write(const void* data, std::size_t size) {
   return true;
 }
 
-Expected<void> AtomicFile::commit() {
-  if (fd_ < 0) return fail(ErrorKind::cannot_write, cannot_write(path_, "the file was not opened", what_));
+Expected<void> AtomicFile::finish_writing() {
+  if (temp_.empty()) return fail(ErrorKind::cannot_write, cannot_write(path_, "the file was not opened", what_));
+  if (fd_ < 0) return {};  // finished before
   auto give_up = [&](const std::string& why) {
     abandon();
     return fail(ErrorKind::cannot_write, cannot_write(path_, why + "; the existing file is unchanged", what_));
@@ -195,6 +196,15 @@ Expected<void> AtomicFile::commit() {
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) return give_up(std::string("close failed: ") + std::strerror(errno));
+  return {};
+}
+
+Expected<void> AtomicFile::commit() {
+  if (Expected<void> finished = finish_writing(); !finished) return finished;
+  auto give_up = [&](const std::string& why) {
+    abandon();
+    return fail(ErrorKind::cannot_write, cannot_write(path_, why + "; the existing file is unchanged", what_));
+  };
   // Checked again just before the rename: the target may have become a directory or a FIFO meanwhile.
   if (Expected<std::string> target_now = check_output_path(path_); !target_now) {
     abandon();

@@ -33,8 +33,12 @@ class AtomicFile {
   Expected<void> open(const std::string& path, const std::string& what = "");
   // Appends bytes to the temporary; a failure is remembered and reported by commit().
   bool write(const void* data, std::size_t size);
-  // fsync, close, rename over the target, fsync of the folder. On an error the target is unchanged and
-  // the temporary gone.
+  // fsync and close the temporary, which stays until commit() or abandon(): a set of outputs
+  // (atomic_file_set.h) keeps many temporaries without a descriptor each. Reports a failed write (and
+  // then removes the temporary).
+  Expected<void> finish_writing();
+  // finish_writing unless done, rename over the target, fsync of the folder. On an error the target is
+  // unchanged and the temporary gone.
   Expected<void> commit();
   // Removes the temporary; the target is unchanged.
   void abandon();

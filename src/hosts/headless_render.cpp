@@ -44,6 +44,8 @@ Expected<std::string> read_panels_ini(const std::string& path) {
 }  // namespace
 
 Expected<HeadlessPicture> render_headless(const std::string& model_path, const HeadlessOptions& options) {
+  if (options.picture_every_s > 0.0 && options.ui)  // the panels would move the 3D viewport mid-replay
+    return fail(ErrorKind::bad_input, "pictures during a replay are drawn without the panels");
   HeadlessPicture result;
   // The model loads on a second thread while this one opens OSMesa (dlopen of Mesa and LLVM, ~0.1 s),
   // makes the context and compiles the shaders: for a 1M-triangle model the two take about as long.
@@ -115,11 +117,6 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
     viewer->camera_state().file_camera = options.file_camera;
   }
   if (options.orientation) viewer->trackball().set_orientation(glm::quat(*options.orientation));
-  double t_s = 0.0;
-  viewer->set_window_size(size);  // until the script's own size line
-  if (script) t_s = replay_event_script(*script, *viewer, size);
-  viewer->set_window_size(size);  // the picture's size, whatever the script resized to
-  viewer->advance(t_s);
 
   std::string panels_ini;
   if (options.ui && !options.panels_ini_path.empty()) {
@@ -136,7 +133,70 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
                   static_cast<int>(kPanelsMinimum.y * scale), scale);
     result.warnings.push_back(buf);
   }
+
+  // One picture of the viewer as it is at t_s, at the picture's size (the script's window size is put
+  // back afterwards, so a picture in the middle of a replay changes nothing the script does next).
   ImGuiLayer ui;
+  std::vector<InputEvent> panel_requests;  // none without input; ignored like a window that gets none
+  const auto draw_picture = [&](double t_s) -> Expected<Image> {
+    const glm::ivec2 script_window = viewer->window_size();
+    // The panels measure their contents in one frame and are placed by it in the next: draw a few frames
+    // and keep the last, so the picture is the settled layout.
+    const int frames = options.ui ? 4 : 1;
+    for (int i = 0; i < frames; ++i) {
+      if (options.ui) {
+        ui.begin_frame(size, glm::vec2(1.0f), 1.0f / 60.0f);
+        draw_viewer_panels(*viewer, 0.0f, t_s, panel_requests);
+        ui.end_frame();
+      }
+      viewer->frame(t_s, size, size);
+      if (options.ui) ui.draw();
+    }
+    finish_frame();
+    viewer->set_window_size(script_window);
+    // With GL checks on (Debug builds, tests), a GL error fails the picture instead of passing unseen.
+    if (std::vector<std::string> gl_errors = take_gl_errors(); !gl_errors.empty())
+      return fail(ErrorKind::no_display, "OpenGL reported an error while drawing: " + gl_errors.front());
+    ++result.pictures;
+    // One pass: copy OSMesa's rows (bottom to top, GL's order) into the image top row first, instead of a
+    // filled image, a memcpy and flip_rows, three passes over 4 MB at 1024x1024.
+    const std::size_t row_bytes = static_cast<std::size_t>(size.x) * 4;
+    Image image;
+    image.width = size.x;
+    image.height = size.y;
+    image.rgba.resize(row_bytes * static_cast<std::size_t>(size.y));
+    for (int y = 0; y < size.y; ++y)
+      std::memcpy(image.rgba.data() + row_bytes * static_cast<std::size_t>(y),
+                  context->pixels() + row_bytes * static_cast<std::size_t>(size.y - 1 - y), row_bytes);
+    return image;
+  };
+  std::optional<Error> sequence_error;
+  const auto hand_over = [&](int frame, const Expected<Image>& picture) {
+    if (!picture)
+      sequence_error = picture.error();
+    else if (Expected<void> taken = options.on_picture(frame, *picture); !taken)
+      sequence_error = taken.error();
+    return !sequence_error;
+  };
+
+  double t_s = 0.0;
+  viewer->set_window_size(size);  // until the script's own size line
+  if (script) {
+    ReplayObserver observer;
+    if (options.trace)
+      observer.after_event = [&](const ScriptEvent& e, const Viewer& v) {
+        result.trace.push_back(trace_sample(e, v.trackball()));
+      };
+    if (options.picture_every_s > 0.0 && options.on_picture) {
+      observer.pause_every_s = options.picture_every_s;
+      observer.at_pause = [&](int k, double at_s, Viewer&) { return hand_over(k, draw_picture(at_s)); };
+    }
+    t_s = replay_event_script(*script, *viewer, size, observer);
+    if (sequence_error) return fail(*sequence_error);
+  }
+  viewer->set_window_size(size);  // the picture's size, whatever the script resized to
+  viewer->advance(t_s);
+
   if (options.ui) {
     if (Expected<void> ready = ui.init(nullptr, "", scale); !ready) return fail(ready.error());
   }
@@ -145,23 +205,20 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
     register_panel_settings_handler(&viewer->panel_state(), &viewer->settings().axis_demo);
     ImGui::LoadIniSettingsFromMemory(panels_ini.data(), panels_ini.size());
   }
-  // The panels measure their contents in one frame and are placed by it in the next: draw a few frames
-  // and keep the last, so the picture is the settled layout.
-  const int frames = options.ui ? 4 : 1;
-  std::vector<InputEvent> panel_requests;  // none without input; ignored like a window that gets none
-  for (int i = 0; i < frames; ++i) {
-    if (options.ui) {
-      ui.begin_frame(size, glm::vec2(1.0f), 1.0f / 60.0f);
-      draw_viewer_panels(*viewer, 0.0f, t_s, panel_requests);
-      ui.end_frame();
+  if (options.turntable_pictures > 0 && options.on_picture) {
+    const glm::quat start = viewer->trackball().orientation();
+    const glm::vec3 up(0.0f, 1.0f, 0.0f);
+    for (int k = 0; k < options.turntable_pictures; ++k) {
+      const double turn_rad = 2.0 * 3.14159265358979323846 * k / options.turntable_pictures;
+      viewer->trackball().set_orientation(glm::angleAxis(static_cast<float>(turn_rad), up) * start);
+      if (!hand_over(k, draw_picture(t_s))) return fail(*sequence_error);
     }
-    viewer->frame(t_s, size, size);
-    if (options.ui) ui.draw();
+    viewer->trackball().set_orientation(start);  // STATE.json reports the state the turn started from
+  } else if (!(options.picture_every_s > 0.0 && options.on_picture)) {
+    Expected<Image> picture = draw_picture(t_s);
+    if (!picture) return fail(picture.error());
+    result.image = std::move(*picture);
   }
-  finish_frame();
-  // With GL checks on (Debug builds, tests), a GL error fails the picture instead of passing unseen.
-  if (std::vector<std::string> gl_errors = take_gl_errors(); !gl_errors.empty())
-    return fail(ErrorKind::no_display, "OpenGL reported an error while drawing: " + gl_errors.front());
   // STATE.json after the frames: the ball is the one of the viewport the panels left.
   if (options.ui) result.layout = viewer->panel_state().panel_layout.layout;
   const LayoutReport layout = layout_report(*viewer);
@@ -172,16 +229,6 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
       return fail(written.error());  // cannot_write: exit 3, as the other outputs
     }
   }
-
-  // One pass: copy OSMesa's rows (bottom to top, GL's order) into the image top row first, instead of a
-  // filled image, a memcpy and flip_rows, three passes over 4 MB at 1024x1024.
-  const std::size_t row_bytes = static_cast<std::size_t>(size.x) * 4;
-  result.image.width = size.x;
-  result.image.height = size.y;
-  result.image.rgba.resize(row_bytes * static_cast<std::size_t>(size.y));
-  for (int y = 0; y < size.y; ++y)
-    std::memcpy(result.image.rgba.data() + row_bytes * static_cast<std::size_t>(y),
-                context->pixels() + row_bytes * static_cast<std::size_t>(size.y - 1 - y), row_bytes);
   return result;
 }
 

@@ -2,6 +2,7 @@
 // `quatview render` and the screenshot tests both call it.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "error/error.h"
 #include "image/image.h"
+#include "scripts/trajectory_trace.h"
 #include "ui/view_layout.h"
 
 namespace qv {
@@ -32,13 +34,26 @@ struct HeadlessOptions {
   // only; the pictures of a panel's sections are made this way.
   std::string panels_ini_path;
   float content_scale = 1.0f;  // with ui: HiDPI content scale (fonts, panel widths); window units = pixels
+  // --- The trajectory and picture sequences ---
+  bool trace = false;  // sample the trackball after every script line (HeadlessPicture::trace)
+  // > 0 (with a script, without ui): a picture at every multiple of this of script time, from 0 to the
+  // script's last t, drawn during the replay (script_replay.h); HeadlessPicture::image stays empty.
+  double picture_every_s = 0.0;
+  // > 0: this many pictures of a full turn about the view's up axis (y), picture k turned by 360° k / N
+  // after the orientation and the script; HeadlessPicture::image stays empty.
+  int turntable_pictures = 0;
+  // Receives each picture of a sequence (frame numbers from 0) as it is drawn; an error stops the render
+  // and is returned.
+  std::function<Expected<void>(int frame, const Image& picture)> on_picture;
 };
 
 struct HeadlessPicture {
   Image image;  // RGBA8, rows top to bottom
   std::vector<std::string> warnings;
-  std::string renderer;  // GL_RENDERER | GL_VERSION
-  ViewLayout layout;     // with ui: where the panels, the status line and the 3D viewport were
+  std::string renderer;            // GL_RENDERER | GL_VERSION
+  ViewLayout layout;               // with ui: where the panels, the status line and the 3D viewport were
+  std::vector<TraceSample> trace;  // with options.trace: one sample per script line
+  int pictures = 0;                // pictures drawn (1 for a still picture, a sequence's count)
 };
 
 // The picture, or an error whose kind is the exit code: no_display (no OpenGL, a GL error while drawing),

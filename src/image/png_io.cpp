@@ -46,14 +46,18 @@ std::string stb_reason() {
   return reason ? reason : "unknown decoder error";
 }
 
+// Where encoded bytes go: a file being written, or else memory.
 struct FileSink {
   AtomicFile* file = nullptr;
+  std::string* bytes = nullptr;
   bool ok = true;
 };
 
 void write_to_file(void* context, void* data, int size) {
   auto* sink = static_cast<FileSink*>(context);
-  if (size > 0 && !sink->file->write(data, static_cast<std::size_t>(size))) sink->ok = false;
+  if (size <= 0) return;
+  if (sink->file && !sink->file->write(data, static_cast<std::size_t>(size))) sink->ok = false;
+  if (sink->bytes) sink->bytes->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
 
 #if QUATVIEW_HAVE_ZLIB
@@ -160,6 +164,15 @@ Expected<void> write_png(const std::string& path, const Image& image) {
     return fail(committed.error());
   }
   return {};
+}
+
+Expected<std::string> png_bytes(const Image& image) {
+  if (!is_valid(image)) return fail(ErrorKind::cannot_write, "cannot encode an invalid image as PNG");
+  std::string bytes;
+  FileSink sink;
+  sink.bytes = &bytes;
+  if (!encode_png(image, &sink)) return fail(ErrorKind::cannot_write, "PNG encoding failed (out of memory?)");
+  return bytes;
 }
 
 Expected<Image> read_png(const std::string& path) {

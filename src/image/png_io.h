@@ -18,6 +18,10 @@ inline constexpr int max_png_side_px = 16384;
 // file cannot be written (missing folder, no permission, disk full). The folder is not created.
 Expected<void> write_png(const std::string& path, const Image& image);
 
+// The bytes write_png would write, for a caller that commits several files together
+// (fileio/atomic_file_set.h). A cannot_write error for an invalid image.
+Expected<std::string> png_bytes(const Image& image);
+
 // Reads a PNG as RGBA8, or a bad_input error.
 Expected<Image> read_png(const std::string& path);
 

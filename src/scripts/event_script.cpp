@@ -291,6 +291,21 @@ bool parse_input(LineParser& p, InputEvent::Type type, InputEvent& e) {
   return false;
 }
 
+}  // namespace
+
+const char* event_name(const ScriptEvent& event) {
+  switch (event.kind) {
+    case ScriptEvent::Kind::size: return "size";
+    case ScriptEvent::Kind::view: return "view";
+    case ScriptEvent::Kind::set: return "set";
+    case ScriptEvent::Kind::frame: return "frame";
+    case ScriptEvent::Kind::input: return name_of(event.input.type);
+  }
+  return "frame";
+}
+
+namespace {
+
 std::optional<InputEvent::Type> input_type_named(std::string_view name) {
   using T = InputEvent::Type;
   for (T t : {T::press, T::move, T::release, T::scroll, T::key, T::orient, T::drop, T::resize})
@@ -542,14 +557,13 @@ std::string format_script_event(const ScriptEvent& e) {
   JsonWriter json(false);
   json.begin_object();
   json.key("t").value_shortest(e.t_s);
+  json.key("event").value(event_name(e));
   switch (e.kind) {
     case ScriptEvent::Kind::size:
-      json.key("event").value("size");
       json.key("width").value(e.size.x);
       json.key("height").value(e.size.y);
       break;
     case ScriptEvent::Kind::view:
-      json.key("event").value("view");
       json.key("x").value_shortest_float(e.viewport.x);
       json.key("y").value_shortest_float(e.viewport.y);
       json.key("width").value_shortest_float(e.viewport.z);
@@ -560,15 +574,9 @@ std::string format_script_event(const ScriptEvent& e) {
         json.end_array();
       }
       break;
-    case ScriptEvent::Kind::set:
-      json.key("event").value("set");
-      write_settings_fields(json, e.settings);
-      break;
-    case ScriptEvent::Kind::frame: json.key("event").value("frame"); break;
-    case ScriptEvent::Kind::input:
-      json.key("event").value(name_of(e.input.type));
-      write_input_fields(json, e.input);
-      break;
+    case ScriptEvent::Kind::set: write_settings_fields(json, e.settings); break;
+    case ScriptEvent::Kind::frame: break;
+    case ScriptEvent::Kind::input: write_input_fields(json, e.input); break;
   }
   json.end_object();
   return json.str();

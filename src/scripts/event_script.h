@@ -74,6 +74,9 @@ struct ScriptEvent {
   int line = 0;                            // 1-based line in the source text (0 when built in code)
 };
 
+// The line's "event" name: "size", "view", "set", "frame" or the input event's ("press", "move", ...).
+const char* event_name(const ScriptEvent& event);
+
 struct EventScript {
   std::vector<ScriptEvent> events;
   double end_time_s() const { return events.empty() ? 0.0 : events.back().t_s; }

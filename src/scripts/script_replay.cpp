@@ -1,5 +1,8 @@
 #include "scripts/script_replay.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace qv {
 
 void apply_settings_line(const SettingsChange& change, Viewer& viewer) {
@@ -13,9 +16,40 @@ void apply_settings_line(const SettingsChange& change, Viewer& viewer) {
   viewer.trackball().set_settings(s);
 }
 
-double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2 framebuffer_size) {
+namespace {
+// Script times closer than this are the same instant: 3 * 0.1 s is 0.30000000000000004 s, and a picture
+// every 100 ms of a 0.3 s script still includes the one at 0.3 s, after the line at 0.3 s.
+constexpr double k_same_time_s = 1e-9;
+}  // namespace
+
+std::size_t pause_count(double end_time_s, double every_s) {
+  if (!(every_s > 0.0) || !(end_time_s >= 0.0)) return 0;
+  // The quotient's rounding may be off by one either way; the products decide, as the replay's do.
+  std::size_t n = static_cast<std::size_t>(std::min(end_time_s / every_s, 1e15)) + 1;
+  while (static_cast<double>(n) * every_s <= end_time_s + k_same_time_s) ++n;
+  while (n > 0 && static_cast<double>(n - 1) * every_s > end_time_s + k_same_time_s) --n;
+  return n;
+}
+
+double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2 framebuffer_size,
+                           const ReplayObserver& observer) {
+  const std::size_t pauses = observer.at_pause ? pause_count(script.end_time_s(), observer.pause_every_s) : 0;
+  std::size_t next_pause = 0;
+  // Every pause before `until` (a line at the pause's own time is handled first); all that are left when
+  // `until` is infinite.
+  const auto pause_before = [&](double until) {
+    for (; next_pause < pauses; ++next_pause) {
+      // a product, so no sum of steps drifts; never past the script's end (time does not run back)
+      const double at = std::min(static_cast<double>(next_pause) * observer.pause_every_s, script.end_time_s());
+      if (at + k_same_time_s >= until) return true;
+      viewer.advance(at);
+      if (!observer.at_pause(static_cast<int>(next_pause), at, viewer)) return false;
+    }
+    return true;
+  };
   double t = 0.0;
   for (const ScriptEvent& e : script.events) {
+    if (!pause_before(e.t_s)) return t;
     t = e.t_s;
     viewer.advance(t);
     switch (e.kind) {
@@ -29,7 +63,9 @@ double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2
       case ScriptEvent::Kind::input: viewer.handle(e.input); break;
     }
     if (viewer.pick_pending()) viewer.draw(framebuffer_size);
+    if (observer.after_event) observer.after_event(e, viewer);
   }
+  if (!pause_before(std::numeric_limits<double>::infinity())) return t;
   viewer.advance(t);
   return t;
 }

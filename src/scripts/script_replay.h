@@ -6,6 +6,9 @@
 // replay gives the same state on every machine.
 #pragma once
 
+#include <cstddef>
+#include <functional>
+
 #include <glm/vec2.hpp>
 
 #include "scripts/event_script.h"
@@ -17,7 +20,25 @@ namespace qv {
 // so the ball stops following the model's silhouette (as unticking it in the Trackball panel does).
 void apply_settings_line(const SettingsChange& change, Viewer& viewer);
 
+// What a caller may watch during a replay without taking part in it (a trajectory trace, a picture
+// sequence). Both see the viewer between the window's own steps; neither changes what the script does
+// (a picture drawn at a pause must leave the trackball and the window's size as it found them).
+struct ReplayObserver {
+  // After each line has been handled (and a pending pick drawn).
+  std::function<void(const ScriptEvent& event, const Viewer& viewer)> after_event;
+  // At every multiple k * pause_every_s (k = 0, 1, ...) of script time up to the last line's t: the viewer
+  // is advanced to that time, with every line of t <= k * pause_every_s handled. Returns false to stop the
+  // replay early (then no later line is handled). Not called when pause_every_s is 0.
+  double pause_every_s = 0.0;
+  std::function<bool(int k, double t_s, Viewer& viewer)> at_pause;
+};
+
+// How many pauses a replay of a script ending at end_time_s makes: the k >= 0 with k * every_s <=
+// end_time_s (0 when every_s is not positive). A picture sequence is told its length by this beforehand.
+std::size_t pause_count(double end_time_s, double every_s);
+
 // Returns the time the viewer was last advanced to (the last line's t, or 0 for an empty script).
-double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2 framebuffer_size);
+double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2 framebuffer_size,
+                           const ReplayObserver& observer = {});
 
 }  // namespace qv

@@ -19,3 +19,17 @@ add_executable(cli_command_tests ${CMAKE_CURRENT_SOURCE_DIR}/generate_command_te
 target_link_libraries(cli_command_tests PRIVATE cli GTest::gtest_main)
 target_compile_definitions(cli_command_tests PRIVATE QUATVIEW_DATA_FROM_BIN="${QUATVIEW_DATA_FROM_BIN}")
 gtest_discover_tests(cli_command_tests PROPERTIES LABELS cli)
+
+# Testing your own models with the binary: render --reference / --trace / --reference-trace, picture
+# sequences and `quatview compare`, run as a user's CI runs them (tests/hostile's process runner).
+add_executable(model_testing_cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/render_reference_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/compare_command_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render_sequence_test.cpp
+               ${PROJECT_SOURCE_DIR}/tests/hostile/run_process.cpp)
+target_include_directories(model_testing_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hostile
+                           ${PROJECT_SOURCE_DIR}/tests/image)
+target_link_libraries(model_testing_cli_tests PRIVATE image json GTest::gtest_main)
+target_compile_definitions(model_testing_cli_tests PRIVATE
+  QUATVIEW_BINARY="$<TARGET_FILE:quatview>"
+  QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb")
+add_dependencies(model_testing_cli_tests quatview)
+gtest_discover_tests(model_testing_cli_tests PROPERTIES LABELS cli ENVIRONMENT QUATVIEW_GL_CHECKS=1 DISCOVERY_TIMEOUT 60)
