@@ -12,8 +12,9 @@ namespace {
 
 const ArgumentSpec& compare_arguments() {
   static const ArgumentSpec spec{
-      {{"--diff", "", 1, "D.png", "when they differ, write the difference image here (the reference dimmed to\n"
-                                  "grey, failing pixels red, tolerated differences dark orange)"},
+      {{"--diff", "", 1, "D.png",
+        "when they differ, write the difference image here (the reference dimmed to\n"
+        "grey, failing pixels red, tolerated differences dark orange)"},
        {"--threshold", "", 1, "LIST", "pixel=L,failing=P%,mean=L,max=L: set any of the thresholds (below)"},
        {"--json", "", 0, "", "print the measured values and thresholds as one JSON object"},
        {"--help", "-h", 0, "", "this text"}},
@@ -62,7 +63,8 @@ int run_compare_command(const std::vector<std::string>& args, std::ostream& out,
   }
   const std::string diff_path = given.value_or("--diff", "");
   if (!diff_path.empty()) {
-    if (Expected<void> distinct = check_distinct_files({{"A", a_path}, {"the reference B", b_path}}, {{"--diff", diff_path}});
+    if (Expected<void> distinct =
+            check_distinct_files({{"A", a_path}, {"the reference B", b_path}}, {{"--diff", diff_path}});
         !distinct)
       return bad_input(err, distinct.error().message);
     if (Expected<std::string> target = check_output_path(diff_path); !target) {

@@ -68,8 +68,8 @@ std::string comparison_help() {
                 "%g): a few levels of rounding or a one-pixel edge shift pass; a uniform change of 2 levels,\n"
                 "a missing triangle or a wrong patch fail. Pictures of different sizes never match.\n"
                 "--threshold sets any of them: --threshold pixel=%d,failing=%g%%,mean=%g,max=%g.\n",
-                d.pixel_tolerance, 100.0 * d.max_failing_fraction, d.max_mean_diff, d.max_max_diff,
-                d.pixel_tolerance, 100.0 * d.max_failing_fraction, d.max_mean_diff, d.max_max_diff);
+                d.pixel_tolerance, 100.0 * d.max_failing_fraction, d.max_mean_diff, d.max_max_diff, d.pixel_tolerance,
+                100.0 * d.max_failing_fraction, d.max_mean_diff, d.max_max_diff);
   return text;
 }
 

@@ -29,7 +29,9 @@ ArgumentSpec with_test_options(ArgumentSpec spec) {
 // The options: what parse_arguments accepts and what --help lists.
 const ArgumentSpec& render_arguments() {
   static const ArgumentSpec spec = with_test_options(
-      {{{"--output", "-o", 1, "FILE.png", "where to write the picture (required)"},
+      {{{"--output", "-o", 1, "FILE.png",
+         "where to write the picture (required unless --reference, --reference-trace or\n"
+         "--trace is given; a pattern with --every and --turntable)"},
         {"--size", "", 1, "WxH", "picture size in pixels (default 800x600)"},
         {"--orientation", "", 1, "SPEC",
          "model orientation, any `quatview rotation` SPEC, e.g. quat:w,x,y,z,\n"

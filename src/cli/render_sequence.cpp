@@ -34,11 +34,12 @@ const std::vector<OptionSpec>& render_sequence_options() {
 
 std::string render_sequence_help() {
   return "With --every or --turntable, -o is a pattern: {frame} becomes the picture's number from 0 and\n"
-         "{frame:04} the number padded with zeros to 4 digits (any width 1 to 9), e.g. -o 'out_{frame:04}.png'\n"
-         "writes out_0000.png, out_0001.png, ...; exactly one placeholder. At most " +
+         "{frame:04} the number padded with zeros to 4 digits (any width 1 to 9): -o 'out_{frame:04}.png'\n"
+         "writes out_0000.png, out_0001.png, ...; exactly one placeholder, at most " +
          std::to_string(max_sequence_pictures) +
-         " pictures. No name may be an input or another output; the pictures are written together: all\n"
-         "of them, or none when the command fails.\n";
+         " pictures. No name may be an\n"
+         "input or another output. The pictures are written together: all of them, or none when the\n"
+         "command fails.\n";
 }
 
 Expected<FramePattern> parse_frame_pattern(const std::string& pattern) {
@@ -123,12 +124,13 @@ Expected<std::vector<std::string>> sequence_paths(const RenderSequence& sequence
   }
   if (Expected<void> distinct = check_distinct_files(inputs, outputs); !distinct) return fail(distinct.error());
   for (const std::string& path : paths)
-    if (Expected<std::string> target = check_output_path(path); !target) return fail_with_prefix("-o: ", target.error());
+    if (Expected<std::string> target = check_output_path(path); !target)
+      return fail_with_prefix("-o: ", target.error());
   return paths;
 }
 
-int run_render_sequence(const RenderSequence& sequence, const std::vector<std::string>& paths,
-                        const std::string& model, HeadlessOptions options, std::ostream& out, std::ostream& err) {
+int run_render_sequence(const RenderSequence& sequence, const std::vector<std::string>& paths, const std::string& model,
+                        HeadlessOptions options, std::ostream& out, std::ostream& err) {
   AtomicFileSet files;
   options.picture_every_s = sequence.every_ms / 1000.0;
   options.turntable_pictures = sequence.turntable;

@@ -56,7 +56,7 @@ Expected<std::vector<std::string>> sequence_paths(const RenderSequence& sequence
 
 // Draws the pictures into `paths` (from sequence_paths), commits them together, prints each path;
 // returns the exit code (0, 1 no OpenGL, 2 bad input, 3 cannot write).
-int run_render_sequence(const RenderSequence& sequence, const std::vector<std::string>& paths,
-                        const std::string& model, HeadlessOptions options, std::ostream& out, std::ostream& err);
+int run_render_sequence(const RenderSequence& sequence, const std::vector<std::string>& paths, const std::string& model,
+                        HeadlessOptions options, std::ostream& out, std::ostream& err);
 
 }  // namespace qv

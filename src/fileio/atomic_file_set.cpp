@@ -18,9 +18,9 @@ Expected<void> AtomicFileSet::commit() {
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (Expected<void> committed = files[i]->commit(); !committed) {
       if (i == 0) return committed;
-      return fail_with_prefix(std::to_string(i) + " of " + std::to_string(files.size()) +
-                                  " files were replaced before this one failed: ",
-                              committed.error());
+      return fail_with_prefix(
+          std::to_string(i) + " of " + std::to_string(files.size()) + " files were replaced before this one failed: ",
+          committed.error());
     }
   }
   return {};

@@ -24,8 +24,7 @@ Expected<TraceSample> parse_sample(const JsonValue& v) {
   if (!v.is_object()) return bad("not a JSON object");
   for (const auto& [key, value] : v.object) {
     (void)value;
-    if (std::find_if(std::begin(k_keys), std::end(k_keys), [&](const char* k) { return key == k; }) ==
-        std::end(k_keys))
+    if (std::find_if(std::begin(k_keys), std::end(k_keys), [&](const char* k) { return key == k; }) == std::end(k_keys))
       return bad("unknown key " + quoted_printable(key));
   }
   for (const char* key : k_keys)

@@ -33,3 +33,9 @@ target_compile_definitions(model_testing_cli_tests PRIVATE
   QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb")
 add_dependencies(model_testing_cli_tests quatview)
 gtest_discover_tests(model_testing_cli_tests PROPERTIES LABELS cli ENVIRONMENT QUATVIEW_GL_CHECKS=1 DISCOVERY_TIMEOUT 60)
+
+# docs/testing-your-models.md: its shell and CMake examples, taken from the page, run as written.
+add_test(NAME cli.docs_testing_your_models
+         COMMAND ${QUATVIEW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs_example_test.py ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:quatview> ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND})
+set_tests_properties(cli.docs_testing_your_models PROPERTIES LABELS cli ENVIRONMENT QUATVIEW_GL_CHECKS=1)

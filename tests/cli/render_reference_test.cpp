@@ -19,17 +19,16 @@ namespace fs = std::filesystem;
 struct References : TempFolder {
   References() {
     EXPECT_EQ(quatview(*this, "render " + bundled_model() + " --size 160x120 -o ref.png").exit_code, 0);
-    EXPECT_EQ(
-        quatview(*this, "render " + bundled_model() + " --size 160x120 --orientation axis:0,1,0:30 -o turned.png")
-            .exit_code,
-        0);
+    EXPECT_EQ(quatview(*this, "render " + bundled_model() + " --size 160x120 --orientation axis:0,1,0:30 -o turned.png")
+                  .exit_code,
+              0);
   }
 };
 
 TEST(RenderReference, AMatchingPictureExitsZeroWithOneLineAndWritesNothing) {
   References f;
-  const ProcessRun r = quatview(f, "render " + bundled_model() +
-                                       " --size 160x120 --reference ref.png -o actual.png --diff diff.png");
+  const ProcessRun r =
+      quatview(f, "render " + bundled_model() + " --size 160x120 --reference ref.png -o actual.png --diff diff.png");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(count_lines(r.output), 1) << r.output;
   EXPECT_EQ(r.output.rfind("reference 'ref.png': PASS: failing pixels 0 = 0.0000%", 0), 0u) << r.output;
@@ -39,8 +38,8 @@ TEST(RenderReference, AMatchingPictureExitsZeroWithOneLineAndWritesNothing) {
 
 TEST(RenderReference, ADifferentPictureExitsFourAndWritesThePictureAndTheDifference) {
   References f;
-  const ProcessRun r = quatview(f, "render " + bundled_model() +
-                                       " --size 160x120 --reference turned.png -o actual.png --diff diff.png");
+  const ProcessRun r =
+      quatview(f, "render " + bundled_model() + " --size 160x120 --reference turned.png -o actual.png --diff diff.png");
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_EQ(r.output.rfind("reference 'turned.png': FAIL: failing pixels ", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("EXCEEDED"), std::string::npos) << r.output;
@@ -105,8 +104,8 @@ struct Flick : TempFolder {
   Flick() {
     write_text(file("flick.jsonl"), flick_script("0.5"));
     write_text(file("flick_fast_decay.jsonl"), flick_script("0.25"));
-    const ProcessRun made = quatview(
-        *this, "render " + bundled_model() + " --script flick.jsonl -o flick.png --trace flick.trace.jsonl");
+    const ProcessRun made =
+        quatview(*this, "render " + bundled_model() + " --script flick.jsonl -o flick.png --trace flick.trace.jsonl");
     EXPECT_EQ(made.exit_code, 0) << made.output;
     EXPECT_EQ(made.output, "flick.png\nflick.trace.jsonl\n");
   }
@@ -163,8 +162,8 @@ TEST(RenderTrace, ATraceCatchesAChangedHalfLifeWhoseLastPictureStillMatches) {
   EXPECT_TRUE(fs::exists(f.file("actual.png")));
   EXPECT_EQ(count_lines(read_text(f.file("actual.trace.jsonl"))), 10);
   // Without --json: one line per comparison, the first difference named with its angle.
-  const ProcessRun line = quatview(f, "render " + bundled_model() +
-                                          " --script flick_fast_decay.jsonl --reference-trace flick.trace.jsonl");
+  const ProcessRun line =
+      quatview(f, "render " + bundled_model() + " --script flick_fast_decay.jsonl --reference-trace flick.trace.jsonl");
   EXPECT_EQ(line.exit_code, 4);
   EXPECT_NE(line.output.find("FAIL: first difference: line 7 (t 0.500 s, frame): the orientation differs by "),
             std::string::npos)

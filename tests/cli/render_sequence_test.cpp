@@ -45,7 +45,7 @@ TEST(RenderSequence, EveryMsOfScriptTimeUpToItsEndTheLastBeingTheFinalPicture) {
   EXPECT_EQ(r.output, "f0.png\nf1.png\nf2.png\nf3.png\nf4.png\n");  // t = 0, 0.5, 1, 1.5, 2 s
   ASSERT_EQ(quatview(f, "render " + bundled_model() + " --script flick.jsonl -o final.png").exit_code, 0);
   EXPECT_TRUE(same_picture(f.file("f4.png"), f.file("final.png")));
-  EXPECT_TRUE(same_picture(f.file("f0.png"), f.file("f3.png")));  // front view at 0 s and again after the key
+  EXPECT_TRUE(same_picture(f.file("f0.png"), f.file("f3.png")));   // front view at 0 s and again after the key
   EXPECT_FALSE(same_picture(f.file("f0.png"), f.file("f1.png")));  // spinning at 0.5 s
 }
 
@@ -64,7 +64,8 @@ TEST(RenderSequence, BadPatternsCollisionsAndTooManyPicturesExitTwoAndWriteNothi
       {"m_1.glb --turntable 3 -o 'm_{frame}.glb'", "same file as the model"},
       {bundled_model() + " --script s_0.jsonl --every 100 -o 's_{frame}.jsonl'", "same file as --script"},
       {bundled_model() + " --turntable 1001 -o 'p_{frame}.png'", "from 1 to 1000"},
-      {bundled_model() + " --script flick.jsonl --every 1 -o 'p_{frame}.png'", "2001 pictures, more than the maximum of 1000"},
+      {bundled_model() + " --script flick.jsonl --every 1 -o 'p_{frame}.png'",
+       "2001 pictures, more than the maximum of 1000"},
       {bundled_model() + " --every 100 -o 'p_{frame}.png'", "--every needs --script"},
       {bundled_model() + " --turntable 3 --every 100 --script flick.jsonl -o 'p_{frame}.png'", "give one"},
       {bundled_model() + " --turntable 3 --reference ref.png -o 'p_{frame}.png'", "takes no --reference"},

@@ -72,7 +72,8 @@ TEST(AtomicFileSet, HoldsMoreFilesThanTheProcessMayOpen) {
   ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &low), 0);
   AtomicFileSet set;
   bool all_added = true;
-  for (int i = 0; i < 200 && all_added; ++i) all_added = set.add(folder.file(std::to_string(i)), std::to_string(i)).has_value();
+  for (int i = 0; i < 200 && all_added; ++i)
+    all_added = set.add(folder.file(std::to_string(i)), std::to_string(i)).has_value();
   const bool committed = all_added && set.commit().has_value();
   ::setrlimit(RLIMIT_NOFILE, &before);
   ASSERT_TRUE(committed);

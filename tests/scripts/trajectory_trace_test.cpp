@@ -78,7 +78,7 @@ TEST(TrajectoryTrace, AMalformedLineIsRefusedNamingTheLine) {
     EXPECT_NE(read.error().message.find(c.says), std::string::npos) << read.error().message;
     EXPECT_EQ(read.error().message.find('\n'), std::string::npos) << read.error().message;
   }
-  EXPECT_FALSE(read_text(folder, "\n\n"));                       // no samples at all
+  EXPECT_FALSE(read_text(folder, "\n\n"));                      // no samples at all
   EXPECT_FALSE(read_trace_file(folder.file("missing.jsonl")));  // no file
   EXPECT_FALSE(read_trace_file("/dev/zero"));                   // not a regular file: refused, never read
 }
@@ -92,7 +92,8 @@ TEST(TrajectoryTrace, MinusQIsTheSameOrientation) {
 
 TEST(TrajectoryTrace, TheFirstSampleBeyondTheToleranceIsNamedWithItsAngle) {
   // Hand-worked: rotations about z by 0.5° and 3° against the identity differ by exactly those angles.
-  const std::vector<TraceSample> reference{sample(1, 0, "size", about_z_deg(0)), sample(2, 0.5, "frame", about_z_deg(0)),
+  const std::vector<TraceSample> reference{sample(1, 0, "size", about_z_deg(0)),
+                                           sample(2, 0.5, "frame", about_z_deg(0)),
                                            sample(3, 1.0, "frame", about_z_deg(0))};
   const std::vector<TraceSample> actual{sample(1, 0, "size", about_z_deg(0)), sample(2, 0.5, "frame", about_z_deg(0.5)),
                                         sample(3, 1.0, "frame", about_z_deg(3))};
