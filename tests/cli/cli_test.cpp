@@ -79,7 +79,7 @@ TEST(Cli, RenderIsDeterministic) {
 TEST(Cli, HelpDocumentsEveryCommandAndExitsZero) {
   CommandRun r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* command : {"render", "rotation", "info", "generate"})
+  for (const char* command : {"render", "rotation", "info", "generate", "compare"})
     EXPECT_NE(r.out.find(command), std::string::npos) << command;
   CommandRun render_help = run("render --help");
   EXPECT_EQ(render_help.exit_code, 0);

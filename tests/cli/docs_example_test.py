@@ -10,6 +10,7 @@ on PATH:
     that `quatview compare` matches with the committed one;
   - the "check" shell block exits 0 and prints the output block shown after it;
   - the "failing" shell block prints the output block shown after it (exit status 4 included);
+  - the defaults the page states (thresholds, trace tolerance, most pictures) are those --help prints;
   - the "cmake" block, as the folder's CMakeLists.txt, configures and its test passes under ctest; with the
     script's half-life changed, the same test fails and leaves the trace of the failing run in the build.
 The picture lines' numbers may differ with another Mesa (the comparison tolerates that); they are compared
@@ -45,7 +46,8 @@ def masked(text):
 def main():
     root, binary, cmake, ctest = sys.argv[1:5]
     with open(os.path.join(root, "docs", "testing-your-models.md"), encoding="utf-8") as f:
-        found = blocks(f.read())
+        page = f.read()
+    found = blocks(page)
     problems = []
     for needed in [("file", "flick.jsonl"), ("excerpt", "flick.trace.jsonl"), ("example", "references"),
                    ("example", "check"), ("output", "check"), ("example", "failing"), ("output", "failing"),
@@ -67,6 +69,22 @@ def main():
         for line in text.splitlines() if kind == "excerpt" else []:
             if line not in committed.splitlines():
                 problems.append(f"docs/examples/{name} has no line {line}")
+
+    # The defaults the page states are the ones --help prints (from the code's own constants).
+    compare_help = subprocess.run([binary, "compare", "--help"], capture_output=True, text=True).stdout
+    render_help = subprocess.run([binary, "render", "--help"], capture_output=True, text=True).stdout
+    defaults = re.search(r"--threshold pixel=(\S+),failing=(\S+)%,mean=(\S+),max=(\S+)\.", compare_help)
+    tolerance = re.search(r"--trace-tolerance-deg \(default (\S+)\)", render_help.replace("\n", " "))
+    most = re.search(r"at most (\d+) pictures", render_help)
+    if not (defaults and tolerance and most):
+        problems.append("--help no longer states the thresholds, the trace tolerance or the most pictures")
+    else:
+        pixel, failing, mean, largest = defaults.groups()
+        for row in [f"| `pixel` | {pixel} levels |", f"| `failing` | {failing} % |", f"| `mean` | {mean} level |",
+                    f"| `max` | {largest} levels |", f"(default **{tolerance.group(1)}°**)",
+                    f"At most **{most.group(1)}** pictures"]:
+            if row not in page:
+                problems.append(f"the page does not say {row!r}, as --help does")
 
     env = dict(os.environ, PATH=os.path.dirname(os.path.abspath(binary)) + os.pathsep + os.environ["PATH"])
     with tempfile.TemporaryDirectory(prefix="quatview-docs-") as folder:
