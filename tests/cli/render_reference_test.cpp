@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "image/png_io.h"
 #include "json/json_parse.h"
@@ -78,17 +79,20 @@ TEST(RenderReference, JsonCarriesTheMeasuredValuesAndThresholdChangesTheVerdict)
 TEST(RenderReference, AMissingUnreadableOrOtherSizeReferenceExitsTwoAndWritesNothing) {
   References f;
   write_text(f.file("notes.png"), "not a picture\n");
+  ASSERT_EQ(::mkfifo(f.file("fifo.png").c_str(), 0600), 0);
   const struct {
     std::string args, says;
   } cases[] = {
       {"--size 160x120 --reference missing.png", "does not exist"},
       {"--size 160x120 --reference notes.png", "not a PNG"},
+      {"--size 160x120 --reference fifo.png", "FIFO"},  // refused at once, never waited on
       {"--size 80x60 --reference ref.png", "different sizes never match"},
       {"--size 160x120 --reference ref.png -o ref.png", "same file"},
       {"--size 160x120 --diff diff.png", "--diff needs --reference"},
   };
   for (const auto& c : cases) {
     const ProcessRun r = quatview(f, "render " + bundled_model() + " -o actual.png --diff diff.png " + c.args);
+    ASSERT_FALSE(r.timed_out) << c.args;
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_LE(count_lines(r.output), 2) << r.output;  // the line, and at most the pointer to --help
@@ -175,17 +179,20 @@ TEST(RenderTrace, AMalformedOrMissingTraceExitsTwoAndWritesNothing) {
   std::string trace = read_text(f.file("flick.trace.jsonl"));
   trace.insert(trace.find('\n', trace.find('\n') + 1) + 1, "{\"line\":3,\"t\":0}\n");  // a broken line 3
   write_text(f.file("broken.jsonl"), trace);
+  ASSERT_EQ(::mkfifo(f.file("fifo.jsonl").c_str(), 0600), 0);
   const struct {
     std::string args, says;
   } cases[] = {
       {"--script flick.jsonl --reference-trace broken.jsonl", "line 3: no \"event\""},
       {"--script flick.jsonl --reference-trace missing.jsonl", "missing.jsonl"},
+      {"--script flick.jsonl --reference-trace fifo.jsonl", "FIFO"},
       {"--reference-trace flick.trace.jsonl", "needs --script"},
       {"--trace t.jsonl", "needs --script"},
       {"--script flick.jsonl --reference-trace flick.trace.jsonl --trace-tolerance-deg -1", "--trace-tolerance-deg"},
   };
   for (const auto& c : cases) {
     const ProcessRun r = quatview(f, "render " + bundled_model() + " " + c.args + " -o actual.png");
+    ASSERT_FALSE(r.timed_out) << c.args;
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_LE(count_lines(r.output), 2) << r.output;
