@@ -157,7 +157,6 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
     // With GL checks on (Debug builds, tests), a GL error fails the picture instead of passing unseen.
     if (std::vector<std::string> gl_errors = take_gl_errors(); !gl_errors.empty())
       return fail(ErrorKind::no_display, "OpenGL reported an error while drawing: " + gl_errors.front());
-    ++result.pictures;
     // One pass: copy OSMesa's rows (bottom to top, GL's order) into the image top row first, instead of a
     // filled image, a memcpy and flip_rows, three passes over 4 MB at 1024x1024.
     const std::size_t row_bytes = static_cast<std::size_t>(size.x) * 4;

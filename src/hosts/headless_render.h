@@ -53,7 +53,6 @@ struct HeadlessPicture {
   std::string renderer;            // GL_RENDERER | GL_VERSION
   ViewLayout layout;               // with ui: where the panels, the status line and the 3D viewport were
   std::vector<TraceSample> trace;  // with options.trace: one sample per script line
-  int pictures = 0;                // pictures drawn (1 for a still picture, a sequence's count)
 };
 
 // The picture, or an error whose kind is the exit code: no_display (no OpenGL, a GL error while drawing),
