@@ -114,6 +114,7 @@ add_subdirectory(src/viewer)
 add_subdirectory(src/scripts)
 add_subdirectory(src/hosts)
 add_subdirectory(src/cli)
+add_subdirectory(library)  # quatview::rotation and quatview::trackball for other programs
 
 # The one binary: the window's recipe (src/main.cpp) and the headless subcommands.
 add_executable(quatview src/main.cpp)

@@ -44,14 +44,26 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 # `cpack -G DEB`: a .deb of the same install, depending on the Debian libraries the binary links
-# (found by dpkg-shlibdeps) and on libosmesa6, which quatview opens at run time for headless pictures.
+# (found by dpkg-shlibdeps) and on libosmesa6, which quatview opens at run time for headless pictures;
+# and quatview-dev with the headers, static libraries, CMake and pkg-config files, which need GLM's headers.
 set(CPACK_PACKAGE_NAME quatview)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_CONTACT "quatview maintainers")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6")
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL program dev)
+set(CPACK_DEBIAN_PROGRAM_PACKAGE_NAME quatview)
+set(CPACK_DEBIAN_PROGRAM_PACKAGE_DEPENDS "libosmesa6")
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME quatview-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+if(BUILD_SHARED_LIBS)
+  set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libglm-dev, quatview (= ${PROJECT_VERSION})")  # the .so files
+else()
+  set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libglm-dev")
+endif()
+set(CPACK_COMPONENT_DEV_DESCRIPTION "quatview's rotation and trackball libraries: headers, static libraries, CMake and pkg-config files")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_GENERATOR DEB)
 include(CPack)

@@ -129,7 +129,14 @@ def main():
              "the bundled aircraft, opened when no MODEL is given; found relative to the binary "
              "(\\fIPREFIX\\fB/bin/quatview\\fR), whatever the working directory",
              ".TP", "\\fIPREFIX\\fB/share/doc/quatview/\\fR",
-             "README.md and docs/, which the texts above refer to (docs/rotation.md, docs/event\\-script.md, ...)"]
+             "README.md and docs/, which the texts above refer to (docs/rotation.md, docs/event\\-script.md, ...)",
+             ".TP", "\\fIPREFIX\\fB/include/quatview/\\fR",
+             "the headers of the libraries for programs of your own: rotation.h (quatview::rotation) and trackball.h "
+             "(quatview::trackball); docs/library.md describes them",
+             ".TP", "\\fIPREFIX\\fB/lib/\\fR (Debian: \\fB/usr/lib/\\fR)",
+             "libquatview\\-rotation.a and libquatview\\-trackball.a (shared .so files in a build with "
+             "BUILD_SHARED_LIBS), the CMake package cmake/quatview/ (find_package(quatview)) and the pkg\\-config "
+             "files pkgconfig/quatview\\-rotation.pc and pkgconfig/quatview\\-trackball.pc"]
     os.makedirs(os.path.dirname(os.path.abspath(output)), exist_ok=True)
     with open(output + ".tmp", "w", encoding="ascii") as f:
         f.write("\n".join(roff) + "\n")

@@ -31,6 +31,10 @@ int run_window(int argc, char** argv) {
     std::cout << qv::window_usage();
     return qv::finish_standard_output(0, "quatview");
   }
+  if (command->version) {
+    std::cout << qv::version_line();
+    return qv::finish_standard_output(0, "quatview");
+  }
   const qv::WindowOptions& options = command->options;
   std::string model = options.model.empty() ? qv::bundled_model_path() : options.model;
   if (!std::filesystem::is_regular_file(model)) {

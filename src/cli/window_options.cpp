@@ -26,6 +26,7 @@ const ArgumentSpec& window_arguments() {
         "off: every frame is the full picture)"},
        {"--exit-after", "", 1, "SECONDS", ""},
        {"--screenshot-on-exit", "", 1, "FILE.png", ""},
+       {"--version", "", 0, "", "print the version and exit"},
        {"--help", "-h", 0, "", ""}},
       /*single_dash_options=*/true,
       /*last_wins=*/true};
@@ -50,8 +51,16 @@ std::string window_usage() {
          "  generate   write the bundled model or a test mesh as .glb\n"
          "\n"
          "exit status: 0 success, 1 no display or no OpenGL, 2 bad arguments or input, 3 an output could not be\n"
-         "written\n";
+         "written\n"
+         "\n"
+         "installed: bin/quatview, the bundled model, the desktop entry, the icon, this manual and the docs; for\n"
+         "programs of your own the trackball and the rotation maths as libraries (the dev component, Debian's\n"
+         "quatview-dev): headers in include/quatview/, libquatview-trackball and libquatview-rotation, the CMake\n"
+         "package (find_package(quatview): quatview::trackball, quatview::rotation) and pkg-config files\n"
+         "quatview-trackball and quatview-rotation (docs/library.md)\n";
 }
+
+std::string version_line() { return std::string("quatview ") + QUATVIEW_VERSION + "\n"; }
 
 Expected<WindowCommand> parse_window_options(const std::vector<std::string>& args) {
   const Expected<ParsedArguments> parsed = parse_arguments(args, window_arguments());
@@ -60,6 +69,10 @@ Expected<WindowCommand> parse_window_options(const std::vector<std::string>& arg
   WindowCommand command;
   if (given.has("--help")) {
     command.help = true;
+    return command;
+  }
+  if (given.has("--version")) {
+    command.version = true;
     return command;
   }
   WindowOptions& options = command.options;

@@ -12,7 +12,8 @@ namespace qv {
 
 struct WindowCommand {
   WindowOptions options;
-  bool help = false;  // --help: print window_usage() and exit 0
+  bool help = false;     // --help: print window_usage() and exit 0
+  bool version = false;  // --version: print version_line() and exit 0
 };
 
 // Parses `quatview [MODEL] [--size WxH] ...` (the arguments after the program's name), or a bad_input
@@ -21,6 +22,10 @@ Expected<WindowCommand> parse_window_options(const std::vector<std::string>& arg
 
 // `quatview --help`.
 std::string window_usage();
+
+// `quatview --version`: "quatview 0.1.0\n", the project's one version (that of the man page and of the
+// installed libraries and their CMake and pkg-config packages).
+std::string version_line();
 
 // Refuses, before a window opens, an output that is the model or another output (bad_input, exit 2) or
 // that cannot be a regular file (cannot_write, exit 3). The message names the option.

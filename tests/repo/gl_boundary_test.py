@@ -2,7 +2,8 @@
 """GL belongs to render: no other module includes a GL header or calls a GL function, and only render
 links the glad loader (PRIVATE, so its headers reach nobody else).
 
-Allowed: src/render/ and its tests (tests/render/), and Dear ImGui's OpenGL3 backend
+Allowed: src/render/ and its tests (tests/render/), examples/embed_glfw/ (a program of its own that
+uses the installed trackball library, built outside this project), and Dear ImGui's OpenGL3 backend
 (scripts/cmake/imgui_backend.cmake compiles it against glad, privately). platform/osmesa_context.cpp may
 include <GL/osmesa.h> (which brings Mesa's <GL/gl.h> for its types) but calls nothing from it.
 Usage: gl_boundary_test.py REPOSITORY_ROOT. Exit 0 when clean, 1 with one line per finding.
@@ -16,7 +17,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from tracked_files import tracked_files as list_tracked  # noqa: E402
 
 root = os.path.realpath(sys.argv[1] if len(sys.argv) > 1 else ".")
-gl_owners = ("src/render/", "tests/render/")
+gl_owners = ("src/render/", "tests/render/", "examples/embed_glfw/")
 gl_header = re.compile(r'#\s*include\s*[<"](glad/|GL/gl\.h|GL/glext\.h|GL/glcorearb\.h|epoxy/|GLES)')
 gl_call = re.compile(r"\bgl[A-Z][A-Za-z0-9]*\s*\(")
 not_gl = {"glTF"}  # the file format, in prose
