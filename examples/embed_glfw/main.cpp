@@ -70,7 +70,7 @@ void draw_cube(const glm::quat& orientation, int width, int height) {
   glFrustum(-0.1 * aspect, 0.1 * aspect, -0.1, 0.1, 0.3, 20.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
-  glTranslatef(0.0f, 0.0f, -4.0f);
+  glTranslatef(0.0f, 0.0f, -6.0f);
   glMultMatrixf(glm::value_ptr(glm::mat4_cast(orientation)));  // object to world: the trackball's output
   // Each face: its outward axis (0 x, 1 y, 2 z), its sign, its colour.
   static const struct {
@@ -154,10 +154,6 @@ int main(int argc, char** argv) {
   // Main loop: the ball follows the window's size (window units), the framebuffer gets the pixels. At
   // rest the loop sleeps until the next event; while the cube spins or snaps it draws every frame.
   while (!glfwWindowShouldClose(window)) {
-    if (trackball.spinning() || trackball.snapping())
-      glfwPollEvents();
-    else
-      glfwWaitEventsTimeout(0.5);
     int w = 0, h = 0, fb_w = 0, fb_h = 0;
     glfwGetWindowSize(window, &w, &h);
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
@@ -165,6 +161,10 @@ int main(int argc, char** argv) {
     trackball.update(glfwGetTime());
     draw_cube(trackball.orientation(), fb_w, fb_h);
     glfwSwapBuffers(window);
+    if (trackball.spinning() || trackball.snapping())
+      glfwPollEvents();
+    else
+      glfwWaitEventsTimeout(0.5);
   }
 
   // Cleanup (reverse order)

@@ -154,6 +154,9 @@ with tempfile.TemporaryDirectory(prefix="quatview-consumers-") as work:
                                 open(os.path.join(cmake_dir, "quatviewConfigVersion.cmake")).read())
     check(package_version and package_version[1] == version, f"the CMake package is {package_version and package_version[1]}")
     pc_env = clean_env(PKG_CONFIG_PATH=pkgconfig_dir)
+    # pkg-config gives no run path: a program linked to shared libraries in a private prefix finds them
+    # through the loader's path, as its user would run it (CMake's targets carry the path themselves).
+    run_env = clean_env(LD_LIBRARY_PATH=libdir)
     for name in ("rotation", "trackball"):
         modversion = run(["pkg-config", "--modversion", f"quatview-{name}"], work, pc_env).stdout.strip()
         check(modversion == version, f"pkg-config --modversion quatview-{name} says {modversion!r}, not {version}")
@@ -182,14 +185,29 @@ with tempfile.TemporaryDirectory(prefix="quatview-consumers-") as work:
     shutil.copytree(os.path.join(source, "examples", "embed_pkgconfig"), pc_copy)
     made = run(["make", "-C", pc_copy], work, pc_env)
     if check(made.returncode == 0, f"embed_pkgconfig: make failed: {(made.stdout + made.stderr).strip()[-800:]}"):
-        ran = run([os.path.join(pc_copy, "embed_pkgconfig")], work, clean_env())
+        ran = run([os.path.join(pc_copy, "embed_pkgconfig")], work, run_env)
         if check(ran.returncode == 0, f"embed_pkgconfig: exit {ran.returncode}: {ran.stderr.strip()}"):
             print(ran.stdout, end="")
             compare_with_replay("embed_pkgconfig", ran.stdout, quatview, model, work)
 
+    # --- docs/library.md's usage example compiles, links and does what its comments say ---
+    doc = open(os.path.join(source, "docs", "library.md"), encoding="utf-8").read()
+    example = re.search(r"^## A drag in 20 lines\n\n```cpp\n(.*?)^```", doc, re.S | re.M)
+    if check(example, "docs/library.md has no usage example under '## A drag in 20 lines'"):
+        with open(os.path.join(work, "doc_example.cpp"), "w") as f:
+            f.write(example[1])
+        flags = run(["pkg-config", "--cflags", "--libs", "quatview-trackball"], work, pc_env).stdout.split()
+        built = run(["c++", "-std=c++17", "-Wall", "-Wextra", "-Werror", "doc_example.cpp", "-o", "doc_example", *flags],
+                    work)
+        if check(built.returncode == 0, f"docs/library.md's example does not build: {built.stderr.strip()[-600:]}"):
+            ran = run([os.path.join(work, "doc_example")], work, run_env)
+            # Shoemake: centre to rim on the arcball is half a turn, here about the window's vertical (y).
+            check(ran.returncode == 0 and "= 3.14159 rad about (0, 1, 0)" in ran.stdout,
+                  f"docs/library.md's example: exit {ran.returncode}, {ran.stdout.strip()!r}, not half a turn about y")
+
     # --- Shared libraries: the SONAME, and only the public API exported ---
-    public_api = re.compile(r"^qv::(Rotation::|VirtualTrackball::|library_version\(|euler_conventions\(|"
-                            r"rotation_about_line\(|(slerp|nlerp|bezier|operator\*)\(qv::Rotation const&)")
+    public_api = re.compile(r"^qv::(Rotation::|VirtualTrackball::|library_version\(\)|euler_conventions(\[abi:cxx11\])?\(\)|"
+                            r"rotation_about_line\(glm::vec<3, double|(slerp|nlerp|bezier|operator\*)\(qv::Rotation const&)")
     for name, files in libraries.items():
         for shared in (f for f in files if re.search(r"\.so\.\d+\.\d+$", f)):
             dynamic = run(["readelf", "-d", shared], work).stdout
