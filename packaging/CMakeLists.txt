@@ -2,7 +2,10 @@
 # (build/share/...), so build/quatview finds its assets the same way PREFIX/bin/quatview does, and
 # `cmake --install` copies: bin/quatview, share/quatview/ (the bundled model; the shaders are embedded),
 # the desktop entry, the glTF MIME types, the icon (rendered by quatview), the man page (generated from
-# the --help texts) and the docs. A .deb: `cpack -G DEB` in the build folder.
+# the --help texts) and the docs: the install component `program`. The libraries for other programs
+# (library/) install theirs as `dev`. `cpack -G DEB` in the build folder makes a .deb of each: quatview
+# and quatview-dev.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME program)
 set(share ${CMAKE_BINARY_DIR}/share)
 set(bundled_model ${share}/quatview/quatview_plane.glb)
 set(man_page ${share}/man/man1/quatview.1)

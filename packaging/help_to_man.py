@@ -133,7 +133,7 @@ def main():
              ".TP", "\\fIPREFIX\\fB/include/quatview/\\fR",
              "the headers of the libraries for programs of your own: rotation.h (quatview::rotation) and trackball.h "
              "(quatview::trackball); docs/library.md describes them",
-             ".TP", "\\fIPREFIX\\fB/lib/\\fR (Debian: \\fB/usr/lib/\\fR)",
+             ".TP", "\\fIPREFIX\\fB/lib/\\fR",
              "libquatview\\-rotation.a and libquatview\\-trackball.a (shared .so files in a build with "
              "BUILD_SHARED_LIBS), the CMake package cmake/quatview/ (find_package(quatview)) and the pkg\\-config "
              "files pkgconfig/quatview\\-rotation.pc and pkgconfig/quatview\\-trackball.pc"]

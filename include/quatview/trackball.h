@@ -74,7 +74,8 @@ class QUATVIEW_API VirtualTrackball {
   ~VirtualTrackball();
   VirtualTrackball(const VirtualTrackball& other);
   VirtualTrackball& operator=(const VirtualTrackball& other);
-  VirtualTrackball(VirtualTrackball&& other) noexcept;
+  // A moved-from trackball stays usable: a default one (construction) or the other's former state (assignment).
+  VirtualTrackball(VirtualTrackball&& other);
   VirtualTrackball& operator=(VirtualTrackball&& other) noexcept;
 
   // --- Configuration ---

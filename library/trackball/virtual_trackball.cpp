@@ -79,8 +79,8 @@ VirtualTrackball& VirtualTrackball::operator=(const VirtualTrackball& other) {
   if (this != &other) *impl_ = *other.impl_;
   return *this;
 }
-// A moved-from trackball is a default one, still usable (never an empty pointer).
-VirtualTrackball::VirtualTrackball(VirtualTrackball&& other) noexcept : impl_(std::make_unique<Impl>()) {
+// Never an empty pointer, so a moved-from trackball needs no check in every call (the header says what it holds).
+VirtualTrackball::VirtualTrackball(VirtualTrackball&& other) : impl_(std::make_unique<Impl>()) {
   std::swap(impl_, other.impl_);
 }
 VirtualTrackball& VirtualTrackball::operator=(VirtualTrackball&& other) noexcept {

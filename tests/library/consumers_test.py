@@ -130,6 +130,24 @@ with tempfile.TemporaryDirectory(prefix="quatview-consumers-") as work:
         libraries[name] = files
         check(files, f"not installed: libquatview-{name}")
 
+    # --- The install components cpack makes its two .debs of: quatview (program) and quatview-dev (dev) ---
+    def component_files(component):
+        into = os.path.join(work, "component-" + component)
+        done = run(["cmake", "--install", build, "--prefix", into, "--component", component], work)
+        check(done.returncode == 0, f"cmake --install --component {component}: {done.stderr.strip()}")
+        return {os.path.relpath(p, into) for p in glob.glob(os.path.join(into, "**", "*"), recursive=True)
+                if not os.path.isdir(p)}
+
+    dev, program = component_files("dev"), component_files("program")
+    all_files = {os.path.relpath(p, prefix) for p in glob.glob(os.path.join(prefix, "**", "*"), recursive=True)
+                 if not os.path.isdir(p)}
+    check(dev | program == all_files and not dev & program,
+          f"the components do not split the install: only in it {sorted(all_files - dev - program)}, "
+          f"in both {sorted(dev & program)}")
+    check(all(f.startswith(("include/", "lib")) for f in dev), f"dev holds {sorted(dev)}")
+    check(all(not f.startswith("include/") and not f.endswith((".a", ".cmake", ".pc")) for f in program),
+          f"the program component holds development files: {sorted(program)}")
+
     # --- The public headers: only each other, GLM and the standard library; each compiles alone ---
     for header in sorted(PUBLIC_HEADERS):
         path = os.path.join(include, "quatview", header)
