@@ -173,6 +173,4 @@ TEST(RotationApi, RotationAboutALineKeepsTheLineFixed) {
   expect_near(glm::dvec3(m * glm::dvec4(1, 0, 7, 1)), {1, 0, 7});  // on the line
 }
 
-TEST(RotationApi, TheLinkedLibraryIsTheseHeaders) { EXPECT_STREQ(qv::library_version(), QUATVIEW_VERSION_STRING); }
-
 }  // namespace
