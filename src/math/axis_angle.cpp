@@ -17,6 +17,10 @@ std::optional<glm::dvec3> try_unit_vector(const glm::dvec3& axis) {
   return scaled / glm::length(scaled);
 }
 
+bool direction_defined(const glm::dvec3& v) { return try_unit_vector(v).has_value(); }
+
+bool rotation_axis_defined(const glm::dquat& q) { return direction_defined(glm::dvec3(q.x, q.y, q.z)); }
+
 glm::dquat axis_angle_to_quat(const glm::dvec3& axis, double angle_rad) {
   std::optional<glm::dvec3> unit = try_unit_vector(axis);
   if (!unit || !std::isfinite(angle_rad)) return glm::dquat(1.0, 0.0, 0.0, 0.0);
@@ -30,11 +34,12 @@ glm::dquat axis_angle_to_quat(const AxisAngle& axis_angle) {
 AxisAngle quat_to_axis_angle(const glm::dquat& q) {
   glm::dquat c = canonical(q);
   glm::dvec3 xyz(c.x, c.y, c.z);
-  double sin_half = glm::length(xyz);
   AxisAngle out;
-  if (sin_half == 0.0) return out;  // identity: axis undefined, keep (1, 0, 0)
-  out.axis = xyz / sin_half;
-  out.angle_rad = 2.0 * std::atan2(sin_half, c.w);
+  std::optional<glm::dvec3> unit = try_unit_vector(xyz);
+  out.axis_defined = unit.has_value();  // = rotation_axis_defined(c)
+  if (!out.axis_defined) return out;    // identity: keep the placeholder (1, 0, 0)
+  out.axis = *unit;
+  out.angle_rad = 2.0 * std::atan2(glm::dot(xyz, *unit), c.w);  // |xyz| without its square underflowing
   return out;
 }
 

@@ -15,4 +15,16 @@ double reduce_degrees(double deg) {
 
 double degrees_to_radians(double deg) { return reduce_degrees(deg) * (3.141592653589793 / 180.0); }
 
+double reduce_degrees_keeping_sign(double deg) {
+  if (!std::isfinite(deg)) return deg;
+  double r = std::fmod(deg, 720.0);  // exact, as is the one +-720 (Sterbenz)
+  if (r > 360.0) r -= 720.0;
+  if (r <= -360.0) r += 720.0;
+  return r + 0.0;
+}
+
+double degrees_to_radians_keeping_sign(double deg) {
+  return reduce_degrees_keeping_sign(deg) * (3.141592653589793 / 180.0);
+}
+
 }  // namespace qv

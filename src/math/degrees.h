@@ -12,4 +12,11 @@ double reduce_degrees(double deg);
 // reduce_degrees(deg) in radians: the same rotation angle, one rounding.
 double degrees_to_radians(double deg);
 
+// deg reduced exactly into (-360, 360]: the same rotation and, unlike reduce_degrees, the same quaternion
+// (the half angle keeps its sign), so an angle lerped through 180 does not jump from q to -q.
+double reduce_degrees_keeping_sign(double deg);
+
+// reduce_degrees_keeping_sign(deg) in radians, one rounding.
+double degrees_to_radians_keeping_sign(double deg);
+
 }  // namespace qv

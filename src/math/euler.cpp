@@ -80,8 +80,8 @@ glm::quat euler_to_quat(const glm::vec3& angles_rad, const EulerConvention& conv
 }
 
 glm::dquat euler_degrees_to_quat(const glm::dvec3& angles_deg, const EulerConvention& convention) {
-  glm::dvec3 rad(degrees_to_radians(angles_deg[0]), degrees_to_radians(angles_deg[1]),
-                 degrees_to_radians(angles_deg[2]));
+  glm::dvec3 rad(degrees_to_radians_keeping_sign(angles_deg[0]), degrees_to_radians_keeping_sign(angles_deg[1]),
+                 degrees_to_radians_keeping_sign(angles_deg[2]));
   return euler_to_quat(rad, convention);
 }
 

@@ -53,8 +53,10 @@ glm::quat euler_to_quat(const glm::vec3& angles_rad, const EulerConvention& conv
 // to check euler_to_quat and to show the textbook product).
 glm::dmat3 euler_to_matrix(const glm::dvec3& angles_rad, const EulerConvention& convention);
 
-// Angles typed in degrees (one per letter), each reduced exactly first (degrees.h), so 1e20 degrees is
-// the 280 it is. What the command line and the panels use for typed triples.
+// Angles typed in degrees (one per letter), each reduced exactly into (-360, 360] first
+// (reduce_degrees_keeping_sign, degrees.h), so 1e20 degrees is the 280 it is and a triple lerped through
+// 180 keeps its quaternion's sign (the path on S3 has no jump). What the command line and the panels use
+// for typed triples.
 glm::dquat euler_degrees_to_quat(const glm::dvec3& angles_deg, const EulerConvention& convention);
 
 // Elementary rotation matrix about axis 0/1/2 by angle_rad.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "math/axis_angle.h"
@@ -24,7 +25,7 @@ glm::dmat3 matrix_lerp_raw(const glm::dmat3& a, const glm::dmat3& b, double t) {
 std::optional<glm::dquat> matrix_lerp_projected(const glm::dquat& a, const glm::dquat& b, double t) {
   std::optional<glm::dmat3> projected = nearest_rotation(matrix_lerp_raw(quat_to_matrix(a), quat_to_matrix(b), t));
   if (!projected) return std::nullopt;
-  return matrix_to_quat(*projected);
+  return same_hemisphere(nlerp(a, b, t), matrix_to_quat(*projected));
 }
 
 glm::dquat nlerp(const glm::dquat& a, const glm::dquat& b, double t) {
@@ -41,6 +42,54 @@ glm::dquat slerp(const glm::dquat& a, const glm::dquat& b, double t) {
 }
 
 glm::quat slerp(const glm::quat& a, const glm::quat& b, float t) { return normalize_or_identity(glm::slerp(a, b, t)); }
+
+Expected<SlerpPlan> plan_slerp(const glm::dquat& q1, const glm::dquat& q2, SlerpArc arc) {
+  SlerpPlan plan;
+  plan.from = q1;
+  plan.dot = glm::dot(q1, q2);
+  plan.negated = arc == SlerpArc::shortest && plan.dot < 0.0;
+  plan.to = plan.negated ? -q2 : q2;
+  const glm::dquat diff = plan.from - plan.to, sum = plan.from + plan.to;
+  const double sum_length = glm::length(sum);
+  if (sum_length == 0.0) {
+    return fail(ErrorKind::bad_input,
+                "the two ends are q and -q, the same rotation: the long way round is a full turn about any axis, "
+                "so no one arc is defined");
+  }
+  plan.theta_rad = 2.0 * std::atan2(glm::length(diff), sum_length);
+  plan.long_way = plan.theta_rad > 0.5 * glm::pi<double>();
+  return plan;
+}
+
+SlerpWeights slerp_weights(double theta_rad, double t) {
+  const double s = std::sin(theta_rad);
+  if (s == 0.0) return {1.0 - t, t};
+  return {std::sin((1.0 - t) * theta_rad) / s, std::sin(t * theta_rad) / s};
+}
+
+glm::dquat slerp_along(const SlerpPlan& plan, double t) {
+  const SlerpWeights w = slerp_weights(plan.theta_rad, t);
+  return normalize_or_identity(w.from * plan.from + w.to * plan.to);
+}
+
+std::vector<OrientationSample> sample_orientation_path(const OrientationCurve& curve, const glm::dquat& start,
+                                                       int steps, double h) {
+  std::vector<OrientationSample> samples;
+  steps = std::max(steps, 1);
+  for (int i = 0; i <= steps; ++i) {
+    OrientationSample s;
+    s.t = static_cast<double>(i) / steps;
+    s.q = curve(s.t);
+    if (s.q) {
+      s.angle_from_start_rad = angle_between(start, *s.q);
+      const double lo = std::max(0.0, s.t - h), hi = std::min(1.0, s.t + h);
+      const std::optional<glm::dquat> q_lo = curve(lo), q_hi = curve(hi);
+      if (q_lo && q_hi) s.speed_rad = angle_between(*q_lo, *q_hi) / (hi - lo);
+    }
+    samples.push_back(s);
+  }
+  return samples;
+}
 
 glm::dquat bezier(const glm::dquat& q0, const glm::dquat& q1, const glm::dquat& q2, const glm::dquat& q3, double t) {
   glm::dquat a = slerp(q0, q1, t), b = slerp(q1, q2, t), c = slerp(q2, q3, t);

@@ -127,7 +127,9 @@ TraceDecomposition decompose_rotation_matrix(const glm::dmat3& r) {
   } else if (from_adjugate) {
     d.axis = d.adjugate_axis;
   }
-  d.axis_defined = from_skew || from_adjugate;
+  d.skew_axis_defined = from_skew.has_value();
+  d.adjugate_axis_defined = from_adjugate.has_value();
+  d.axis_defined = d.skew_axis_defined || d.adjugate_axis_defined;
   return d;
 }
 
@@ -136,6 +138,7 @@ AxisAngle matrix_to_axis_angle_trace(const glm::dmat3& r) {
   AxisAngle out;
   if (!d.axis_defined) return out;
   out.axis = d.axis;
+  out.axis_defined = true;
   out.angle_rad = d.angle_rad;
   return out;
 }

@@ -78,6 +78,8 @@ struct TraceDecomposition {
   glm::dvec3 skew_axis{1.0, 0.0, 0.0};      // vec(R - R^T), normalised
   glm::dvec3 axis{1.0, 0.0, 0.0};           // the answer: adjugate_axis from 90 degrees on, skew_axis below
   bool axis_defined = false;                // false at the identity (both sources are zero)
+  bool skew_axis_defined = false;           // false where R - R^T = 0: the identity and exactly 180 degrees
+  bool adjugate_axis_defined = false;       // false where adj(R - I) = 0: the identity
   bool axis_from_skew = false;
   bool sign_from_skew = false;  // false at 180 degrees, where the sign rule above applies
 };

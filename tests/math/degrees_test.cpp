@@ -32,5 +32,18 @@ TEST(Degrees, ToRadiansIsOneRoundingOfTheReducedAngle) {
   EXPECT_EQ(degrees_to_radians(450.0), kPi / 2);
 }
 
+TEST(Degrees, KeepingTheSignReducesModuloTwoTurns) {
+  // (-360, 360]: the half angle, and so the quaternion's sign, is unchanged.
+  EXPECT_EQ(reduce_degrees_keeping_sign(190.0), 190.0);
+  EXPECT_EQ(reduce_degrees_keeping_sign(360.0), 360.0);
+  EXPECT_EQ(reduce_degrees_keeping_sign(-360.0), 360.0);
+  EXPECT_EQ(reduce_degrees_keeping_sign(-540.0), 180.0);
+  EXPECT_EQ(reduce_degrees_keeping_sign(730.0), 10.0);
+  // 1e20 is exact, = 0 mod 16 and = 10 mod 45, so 640 mod 720 (by hand): -80.
+  EXPECT_EQ(reduce_degrees_keeping_sign(1e20), -80.0);
+  EXPECT_FALSE(std::signbit(reduce_degrees_keeping_sign(-720.0)));
+  EXPECT_EQ(degrees_to_radians_keeping_sign(270.0), 270.0 * (kPi / 180.0));
+}
+
 }  // namespace
 }  // namespace qv

@@ -159,6 +159,38 @@ TEST(QuatToEuler, GimbalLockInAll24IsFlaggedAndRebuildsTheRotation) {
   }
 }
 
+// Within the tolerance but not exactly at lock, setting the third angle to 0 moves the rotation. For the
+// proper form R_i(a) R_j(b) R_i(c) with b = d (the margin), moving all of c into a changes the rotation by
+// R_i(c) R_j(d) R_i(-c) against R_j(d): two turns by d about axes c apart, 4 asin(sin(d/2) |sin(c/2)|)
+// ~ 2 d |sin(c/2)| apart (by hand). So the rebuilt rotation is within 2 * margin < 2e-7 rad, and exact only
+// at exact lock.
+TEST(QuatToEuler, NearGimbalLockTheRebuildIsWithinTwiceTheMargin) {
+  const double deg = kPi / 180;
+  EulerConvention xyz = *parse_euler_convention("XYZ");
+  // The example euler:XYZ:10,89.999995,20: margin 5e-6 degrees, third angle 20.
+  glm::dquat q = euler_to_quat(glm::dvec3(10 * deg, 89.999995 * deg, 20 * deg), xyz);
+  EulerAngles back = quat_to_euler(q, xyz);
+  ASSERT_TRUE(back.gimbal_lock);
+  double margin = 5e-6 * deg;
+  double expected = 4 * std::asin(std::sin(margin / 2) * std::sin(10 * deg));
+  EXPECT_NEAR(angle_between(euler_to_quat(back.angles_rad, xyz), q), expected, 1e-6 * expected);
+  EXPECT_GT(expected, 3.0e-8);  // the 3e-8 rad seen
+  auto u = test::random_uniform(60, -3.1, 3.1, 21);
+  for (const EulerConvention& c : all_euler_conventions()) {
+    for (double d : {1e-9, 4e-8, 9.9e-8}) {
+      for (int n = 0; n < 30; ++n) {
+        double middle = c.is_proper() ? d : kPi / 2 - d;
+        glm::dquat turned = euler_to_quat(glm::dvec3(u[2 * n], middle, u[2 * n + 1]), c);
+        EulerAngles locked = quat_to_euler(turned, c);
+        ASSERT_TRUE(locked.gimbal_lock) << c.name();
+        double error = angle_between(euler_to_quat(locked.angles_rad, c), turned);
+        EXPECT_LE(error, 2 * d + 1e-15) << c.name();
+        EXPECT_NEAR(error, 4 * std::asin(std::sin(d / 2) * std::abs(std::sin(u[2 * n + 1] / 2))), 1e-14) << c.name();
+      }
+    }
+  }
+}
+
 TEST(QuatToEuler, JustOutsideTheToleranceIsNotGimbalLock) {
   for (const EulerConvention& c : all_euler_conventions()) {
     double middle = (c.is_proper() ? 0.0 : kPi / 2) + (c.is_proper() ? 1e-6 : -1e-6);

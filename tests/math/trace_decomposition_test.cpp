@@ -79,6 +79,8 @@ TEST(TraceDecomposition, AccurateNearZero) {
   }
   TraceDecomposition identity = decompose_rotation_matrix(glm::dmat3(1.0));
   EXPECT_FALSE(identity.axis_defined);
+  EXPECT_FALSE(identity.skew_axis_defined);
+  EXPECT_FALSE(identity.adjugate_axis_defined);
   EXPECT_EQ(identity.angle_rad, 0.0);
   EXPECT_EQ(identity.axis, glm::dvec3(1, 0, 0));
 }
@@ -91,6 +93,20 @@ TEST(TraceDecomposition, ExactlyHalfATurnTakesTheCanonicalSign) {
   EXPECT_NEAR(d.angle_rad, kPi, 1e-15);
   EXPECT_FALSE(d.sign_from_skew);
   EXPECT_LT(glm::length(d.axis + n), 1e-15);
+}
+
+TEST(TraceDecomposition, AtHalfATurnTheSkewAxisIsUndefined) {
+  // The swap of x and y with z negated is 180 degrees about (1, 1, 0)/sqrt 2: symmetric, so R - R^T = 0 and
+  // only the adjugate, 2 2 0 / 2 2 0 / 0 0 0 (hand), gives the axis.
+  glm::dmat3 r(0, 1, 0, 1, 0, 0, 0, 0, -1);
+  TraceDecomposition d = decompose_rotation_matrix(r);
+  EXPECT_FALSE(d.skew_axis_defined);
+  EXPECT_TRUE(d.adjugate_axis_defined);
+  EXPECT_TRUE(d.axis_defined);
+  EXPECT_FALSE(d.axis_from_skew);
+  EXPECT_EQ(d.adjugate[0], glm::dvec3(2, 2, 0));
+  EXPECT_NEAR(d.axis.x, std::sqrt(0.5), 2e-16);
+  EXPECT_NEAR(d.axis.y, std::sqrt(0.5), 2e-16);
 }
 
 TEST(TraceDecomposition, EveryAngleAgreesWithRodrigues) {
