@@ -1,4 +1,4 @@
-#include "cli/rotation_change_basis.h"
+#include "cli/rotation_subcommands.h"
 
 #include <cmath>
 
@@ -10,6 +10,7 @@
 #include "math/rotation_spec.h"
 #include "report/matrix_print.h"
 #include "report/rotation_report.h"
+#include "report/text_number.h"
 
 namespace qv {
 
@@ -119,11 +120,11 @@ Expected<void> rotation_change_basis(const std::vector<std::string>& args, std::
   out << "orthogonality  of " << f.of << "\n";
   text_matrix(out, "R R^T        ", f.m_mt);
   text_matrix(out, "R^T R        ", f.mt_m);
-  out << "det R        " << format_double(f.det) << "   (+1: a rotation; -1 would be a reflection)\n";
+  out << "det R        " << format_text_number(f.det) << "   (+1: a rotation; -1 would be a reflection)\n";
   out << "|u| |v| |w|  " << text_vector(f.column_norms) << "\n";
   out << "u.v v.w w.u  " << text_vector(f.column_dots) << "\n";
-  out << "lengths      |p| = " << format_double(f.p_length) << "   |R p| = " << format_double(f.rp_length)
-      << "   |R^T p| = " << format_double(f.rtp_length) << "\n";
+  out << "lengths      |p| = " << format_text_number(f.p_length) << "   |R p| = " << format_text_number(f.rp_length)
+      << "   |R^T p| = " << format_text_number(f.rtp_length) << "\n";
   out << "angles       p . (x, y, z) = " << text_vector(f.p_dot_axes) << "\n"
       << "             (R p) . (u, v, w) = " << text_vector(f.rp_dot_raxes) << "\n";
   return {};

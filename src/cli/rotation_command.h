@@ -1,6 +1,7 @@
 // rotation_command.h: `quatview rotation ...`, the command-line face of src/math (docs/rotation.md is the
-// contract). Subcommands: convert, compose, apply, change-basis, interpolate, about-axis, flops; a table by default,
-// JSON with --json. Numbers print with %.17g so they parse back to the same doubles; no NaN is ever printed.
+// contract). Subcommands (rotation_subcommands.h, one file each): convert, compose, apply, change-basis,
+// interpolate, about-axis, flops, quat; a table by default (numbers rounded, report/text_number.h), JSON with
+// --json (%.17g, parsing back to the same doubles). No NaN is ever printed.
 #pragma once
 
 #include <ostream>

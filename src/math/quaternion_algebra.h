@@ -40,11 +40,11 @@ enum class QuaternionOperation { conjugate, norm, inverse, sum, scale, mul };
 // One row per operation: what the command line calls it, what it takes, the lecture's formula.
 struct QuaternionOperationInfo {
   QuaternionOperation operation;
-  const char* name;     // "mul"
-  const char* operands; // "Q Q..." as the usage shows it
-  const char* formula;  // "q1 q2 ... qn, the Hamilton product, left to right"
+  const char* name;      // "mul"
+  const char* operands;  // "Q Q..." as the usage shows it
+  const char* formula;   // "q1 q2 ... qn, the Hamilton product, left to right"
   int min_operands;
-  int max_operands;     // -1: any number
+  int max_operands;  // -1: any number
 };
 const std::vector<QuaternionOperationInfo>& quaternion_operations();
 const QuaternionOperationInfo* find_quaternion_operation(std::string_view name);

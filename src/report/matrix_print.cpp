@@ -1,6 +1,6 @@
 #include "report/matrix_print.h"
 
-#include "report/rotation_report.h"
+#include "report/text_number.h"
 
 namespace qv {
 
@@ -21,7 +21,7 @@ template <int N>
 void text_rows(std::ostream& out, const std::string& label, const glm::mat<N, N, double>& m) {
   for (int row = 0; row < N; ++row) {
     out << (row == 0 ? label : std::string(label.size(), ' '));
-    for (int c = 0; c < N; ++c) out << (c ? "  " : "") << format_double(m[c][row]);
+    for (int c = 0; c < N; ++c) out << (c ? "  " : "") << format_text_number(m[c][row]);
     out << "\n";
   }
 }
@@ -34,11 +34,11 @@ void text_matrix(std::ostream& out, const std::string& label, const glm::dmat3& 
 void text_matrix(std::ostream& out, const std::string& label, const glm::dmat4& m) { text_rows<4>(out, label, m); }
 
 std::string text_vector(const glm::dvec3& v) {
-  return format_double(v.x) + "  " + format_double(v.y) + "  " + format_double(v.z);
+  return format_text_number(v.x) + "  " + format_text_number(v.y) + "  " + format_text_number(v.z);
 }
 
 std::string spec_vector(const glm::dvec3& v) {
-  return format_double(v.x) + "," + format_double(v.y) + "," + format_double(v.z);
+  return format_text_number(v.x) + "," + format_text_number(v.y) + "," + format_text_number(v.z);
 }
 
 }  // namespace qv

@@ -12,6 +12,7 @@
 #include "math/named_euler.h"
 #include "math/quaternion.h"
 #include "math/rotation_matrix.h"
+#include "report/text_number.h"
 
 namespace qv {
 
@@ -44,24 +45,23 @@ std::string join(const double* values, int count, const char* separator = "  ") 
   std::string out;
   for (int i = 0; i < count; ++i) {
     if (i) out += separator;
-    out += format_double(values[i]);
+    out += format_text_number(values[i]);
   }
   return out;
 }
 
 }  // namespace
 
-std::string format_double(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", value + 0.0);  // + 0.0: -0 becomes 0
-  return buf;
-}
-
 void write_rotation_report(JsonWriter& json, const glm::dquat& input) {
   Representations r = compute(input);
   double quat[4] = {r.q.w, r.q.x, r.q.y, r.q.z};
   json.key("quat_wxyz").numbers(quat, 4);
-  json.key("axis").numbers(&r.axis_angle.axis[0], 3);
+  if (r.axis_angle.axis_defined) {
+    json.key("axis").numbers(&r.axis_angle.axis[0], 3);
+  } else {
+    json.key("axis").null();
+  }
+  json.key("axis_defined").value(r.axis_angle.axis_defined);
   json.key("angle_deg").value(r.axis_angle.angle_rad * kRadToDeg);
   json.key("rotvec").numbers(&r.rotvec[0], 3);
   json.key("matrix").begin_array();
@@ -104,12 +104,32 @@ void write_rotation_report(JsonWriter& json, const glm::dquat& input) {
   json.end_object();
 }
 
+namespace {
+
+const char* kTypedNote =
+    "typed as -q of quat_wxyz: q and -q are the same rotation (the unit quaternions cover the rotations twice)";
+
+}  // namespace
+
+void write_typed_quaternion(JsonWriter& json, const glm::dquat& typed) {
+  double quat[4] = {typed.w, typed.x, typed.y, typed.z};
+  json.key("typed_quat_wxyz").numbers(quat, 4);
+  json.key("typed_note").value(kTypedNote);
+}
+
+void print_typed_quaternion(std::ostream& out, const glm::dquat& typed) {
+  double quat[4] = {typed.w, typed.x, typed.y, typed.z};
+  out << "typed        " << join(quat, 4) << "   (" << kTypedNote << ")\n";
+}
+
 void write_rotation_table(std::ostream& out, const glm::dquat& input) {
   Representations r = compute(input);
   double quat[4] = {r.q.w, r.q.x, r.q.y, r.q.z};
   out << "quat_wxyz    " << join(quat, 4) << "\n";
-  out << "axis         " << join(&r.axis_angle.axis[0], 3) << "\n";
-  out << "angle_deg    " << format_double(r.axis_angle.angle_rad * kRadToDeg) << "\n";
+  out << "axis         "
+      << (r.axis_angle.axis_defined ? join(&r.axis_angle.axis[0], 3) : "undefined   (the identity turns about no axis)")
+      << "\n";
+  out << "angle_deg    " << format_text_number(r.axis_angle.angle_rad * kRadToDeg) << "\n";
   out << "rotvec       " << join(&r.rotvec[0], 3) << "   (radians)\n";
   for (int row = 0; row < 3; ++row) {
     double values[3] = {r.matrix[0][row], r.matrix[1][row], r.matrix[2][row]};
@@ -119,10 +139,10 @@ void write_rotation_table(std::ostream& out, const glm::dquat& input) {
     EulerAngles e = quat_to_euler(r.q, named.convention);
     out << named.key << std::string(13 - std::string(named.key).size(), ' ');
     for (int i = 0; i < 3; ++i) {
-      out << (i ? "  " : "") << named.angle_names[i] << " " << format_double(e.angles_rad[i] * kRadToDeg);
+      out << (i ? "  " : "") << named.angle_names[i] << " " << format_text_number(e.angles_rad[i] * kRadToDeg);
     }
     out << "   (" << named.formula << " = " << named.convention.name() << "; gimbal margin "
-        << format_double(gimbal_margin_rad(e.angles_rad[1], named.convention) * kRadToDeg) << " deg"
+        << format_text_number(gimbal_margin_rad(e.angles_rad[1], named.convention) * kRadToDeg) << " deg"
         << (e.gimbal_lock ? ", gimbal lock" : "") << ")\n";
   }
   out << "euler        degrees; uppercase intrinsic, lowercase extrinsic; * gimbal lock (third angle set to 0);\n"
@@ -131,11 +151,11 @@ void write_rotation_table(std::ostream& out, const glm::dquat& input) {
     EulerAngles e = quat_to_euler(r.q, c);
     glm::dvec3 deg = euler_deg(e);
     out << "  " << c.name() << (e.gimbal_lock ? " *  " : "    ") << join(&deg[0], 3) << "   margin "
-        << format_double(gimbal_margin_rad(e.angles_rad[1], c) * kRadToDeg) << "\n";
+        << format_text_number(gimbal_margin_rad(e.angles_rad[1], c) * kRadToDeg) << "\n";
   }
-  out << "checks       |q| = " << format_double(std::sqrt(glm::dot(r.q, r.q)))
-      << "   ||R R^T - I|| = " << format_double(r.check.frobenius_error) << "   det R = " << format_double(r.check.det)
-      << "\n";
+  out << "checks       |q| = " << format_text_number(std::sqrt(glm::dot(r.q, r.q)))
+      << "   ||R R^T - I|| = " << format_text_number(r.check.frobenius_error)
+      << "   det R = " << format_text_number(r.check.det) << "\n";
 }
 
 }  // namespace qv

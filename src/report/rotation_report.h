@@ -1,7 +1,8 @@
 // rotation_report.h: one rotation in every representation, as JSON members or as a text table. Shared by
 // `quatview rotation` and the viewer's STATE.json, so the keys are one contract:
 //   quat_wxyz    [w, x, y, z], the canonical sign (w >= 0)
-//   axis         unit [x, y, z]; (1, 0, 0) for the identity, where the axis is undefined
+//   axis         unit [x, y, z]; null for the identity, where the axis is undefined (axis_defined false)
+//   axis_defined false exactly for the identity (math/axis_angle.h, rotation_axis_defined)
 //   angle_deg    in [0, 180]
 //   rotvec       axis * angle, radians
 //   matrix       3 rows of 3, row-major, acting on column vectors (v' = R v)
@@ -13,7 +14,8 @@
 //   rpy, ypr     {"roll": r, "pitch": p, "yaw": y, "convention": "yxz", "formula": ..., "gimbal_lock": b,
 //                "gimbal_margin_deg": m}: the named conventions of math/named_euler.h, degrees
 //   checks       {"quat_norm": |q|, "orthogonality_error": ||R R^T - I|| (Frobenius), "det": det R}
-// Numbers are %.17g, so they parse back to the same doubles. Never a NaN: a non-finite or zero input
+// JSON numbers are %.17g, so they parse back to the same doubles; the text table rounds them
+// (text_number.h). Never a NaN: a non-finite or zero input
 // quaternion is reported as the identity (callers validate user input before this).
 #pragma once
 
@@ -31,7 +33,9 @@ void write_rotation_report(JsonWriter& json, const glm::dquat& q);
 // The same content as an aligned text table, one representation per line (matrix: three lines).
 void write_rotation_table(std::ostream& out, const glm::dquat& q);
 
-// "%.17g": the shortest-safe text for a double that parses back to the same value; -0 prints as 0.
-std::string format_double(double value);
+// A unit quaternion as typed when it is not the canonical sign: -q of the report's quat_wxyz, the same
+// rotation (the unit quaternions cover the rotations twice). JSON: typed_quat_wxyz and typed_note.
+void write_typed_quaternion(JsonWriter& json, const glm::dquat& typed);
+void print_typed_quaternion(std::ostream& out, const glm::dquat& typed);
 
 }  // namespace qv

@@ -133,8 +133,11 @@ TEST(RotationCommand, GimbalLockIsFlagged) {
   JsonValue id = run_json({"convert", "quat:1,0,0,0"});
   EXPECT_TRUE(id.find("gimbal_lock")->find("ZXZ")->boolean);
   EXPECT_FALSE(id.find("gimbal_lock")->find("XYZ")->boolean);
-  std::vector<double> axis = numbers(id.find("axis"));
-  EXPECT_EQ(axis, (std::vector<double>{1, 0, 0}));
+  // The identity has no axis: null, with axis_defined false.
+  ASSERT_TRUE(id.find("axis"));
+  EXPECT_TRUE(id.find("axis")->is_null());
+  EXPECT_FALSE(id.find("axis_defined")->boolean);
+  EXPECT_TRUE(run_json({"convert", "axis:0,0,1:1"}).find("axis_defined")->boolean);
 }
 
 TEST(RotationCommand, TableIsTheDefault) {
@@ -580,7 +583,6 @@ TEST(RotationCommand, LectureCommandsRefuseBadInputInOneLine) {
       {"convert", "rpy:1,2"},
       {"convert", "ypr:1,2,3,4"},
       {"flops", "extra"},
-      {"apply", "axis:0,0,1:90", "1,0,0", "--explain"},
   };
   for (const auto& args : cases) expect_one_line_exit_two(args);
   EXPECT_NE(run({"change-basis", "matrix:1,0,0,0,1,0,0,0,-1", "1,2,3"}).err.find("reflection"), std::string::npos);

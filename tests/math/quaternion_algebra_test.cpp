@@ -119,7 +119,7 @@ TEST(QuaternionAlgebra, SumScaleAndTheRunningProduct) {
 }
 
 TEST(QuaternionAlgebra, EveryTokenParses) {
-  const std::pair<const char*, glm::dquat> tokens[] = {{"1", kOne}, {"i", kI},   {"j", kJ},   {"k", kK},
+  const std::pair<const char*, glm::dquat> tokens[] = {{"1", kOne},   {"i", kI},   {"j", kJ},   {"k", kK},
                                                        {"-1", -kOne}, {"-i", -kI}, {"-j", -kJ}, {"-k", -kK}};
   for (const auto& [token, value] : tokens) {
     Expected<glm::dquat> q = parse_quaternion_factor(token, "argument 1");

@@ -99,8 +99,8 @@ void expect_continuous(const std::vector<OrientationSample>& samples) {
 TEST(SamplePath, SlerpSamplesKeepTheirSignAndEndAtMinusQ2) {
   Expected<SlerpPlan> plan = plan_slerp(kMinus100, kPlus100, SlerpArc::shortest);
   ASSERT_TRUE(plan);
-  std::vector<OrientationSample> samples = sample_orientation_path(
-      [&](double t) { return std::optional<glm::dquat>(slerp_along(*plan, t)); }, kMinus100, 4);
+  std::vector<OrientationSample> samples =
+      sample_orientation_path([&](double t) { return std::optional<glm::dquat>(slerp_along(*plan, t)); }, kMinus100, 4);
   ASSERT_EQ(samples.size(), 5u);
   expect_continuous(samples);
   for (const OrientationSample& s : samples) EXPECT_LT(s.q->z, 0.0);
@@ -121,7 +121,9 @@ TEST(SamplePath, EulerLerpThroughHalfATurnKeepsItsSign) {
   // Yaw 170 -> 190 passes 180, where reducing into (-180, 180] would turn q into -q.
   EulerConvention zyx = *parse_euler_convention("ZYX");
   std::vector<OrientationSample> samples = sample_orientation_path(
-      [&](double t) { return std::optional<glm::dquat>(euler_degrees_to_quat({170 + 20 * t, 0, 0}, zyx)); },
+      [&](double t) {
+        return std::optional<glm::dquat>(euler_degrees_to_quat({170 + 20 * t, 0, 0}, zyx));
+      },
       euler_degrees_to_quat({170, 0, 0}, zyx), 10);
   expect_continuous(samples);
   // 190 degrees about z is (cos 95, 0, 0, sin 95): w < 0, as typed.

@@ -18,13 +18,14 @@
 namespace qv {
 
 // Keys: trace, cos_theta, sin_theta, angle_deg, acos_angle_deg, r_minus_i, adjugate, adjugate_columns,
-// column, adjugate_axis, skew_axis, axis, axis_defined, axis_from, axis_note,
-// quaternion_route {angle_deg, axis, angle_difference_deg}.
+// column, adjugate_axis, adjugate_axis_defined, skew_axis, skew_axis_defined, axis, axis_defined, axis_from,
+// axis_note, quaternion_route {angle_deg, axis, axis_defined, angle_difference_deg}. An axis that does not
+// exist (the skew part at 180 degrees, everything at the identity) is null beside its _defined false.
 void write_trace_explanation(JsonWriter& json, const glm::dmat3& r);
 void print_trace_explanation(std::ostream& out, const glm::dmat3& r);
 
 // a is applied first. Keys: order, q_a, q_b, product (raw q_B q_A), left_matrix (L(q_B)), right_matrix
-// (R(q_A)), swapped {order, quat_wxyz, axis, angle_deg}, angle_between_deg (the rotations q_B q_A and
+// (R(q_A)), swapped {order, quat_wxyz, axis, axis_defined, angle_deg}, angle_between_deg (the rotations q_B q_A and
 // q_A q_B; 0 when they commute).
 void write_product_explanation(JsonWriter& json, const glm::dquat& a, const glm::dquat& b);
 void print_product_explanation(std::ostream& out, const glm::dquat& a, const glm::dquat& b);

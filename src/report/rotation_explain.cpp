@@ -1,7 +1,8 @@
-#include "cli/rotation_explain.h"
+#include "report/rotation_explain.h"
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include <glm/gtc/constants.hpp>
 
@@ -10,6 +11,7 @@
 #include "math/rotation_matrix.h"
 #include "report/matrix_print.h"
 #include "report/rotation_report.h"
+#include "report/text_number.h"
 
 namespace qv {
 
@@ -21,7 +23,7 @@ constexpr double kRadToDeg = 180.0 / glm::pi<double>();
 AxisAngle quaternion_route(const glm::dmat3& r) { return quat_to_axis_angle(matrix_to_quat(r)); }
 
 const char* axis_note(const TraceDecomposition& d) {
-  if (!d.axis_defined) return "undefined: R - I is zero (the identity); (1, 0, 0) is reported";
+  if (!d.axis_defined) return "R - I is zero: the identity turns about no axis";
   if (d.axis_from_skew) {
     return "below 90 degrees: from vec(R - R^T) = 2 sin(theta) n, which keeps the digits the adjugate "
            "(~ theta^2) loses";
@@ -31,10 +33,21 @@ const char* axis_note(const TraceDecomposition& d) {
                             "non-zero component is made positive";
 }
 
+// A unit axis, or null beside `key`_defined false where there is none.
+void json_axis(JsonWriter& json, const std::string& key, const glm::dvec3& axis, bool defined) {
+  if (defined) {
+    json.key(key).numbers(&axis[0], 3);
+  } else {
+    json.key(key).null();
+  }
+  json.key(key + "_defined").value(defined);
+}
+
 std::array<double, 4> wxyz(const glm::dquat& q) { return {q.w, q.x, q.y, q.z}; }
 
 std::string text_quat(const glm::dquat& q) {
-  return format_double(q.w) + "  " + format_double(q.x) + "  " + format_double(q.y) + "  " + format_double(q.z);
+  return format_text_number(q.w) + "  " + format_text_number(q.x) + "  " + format_text_number(q.y) + "  " +
+         format_text_number(q.z);
 }
 
 }  // namespace
@@ -54,16 +67,15 @@ void write_trace_explanation(JsonWriter& json, const glm::dmat3& r) {
   for (int c = 0; c < 3; ++c) json.numbers(&d.adjugate[c][0], 3);
   json.end_array();
   json.key("column").value(d.column);
-  json.key("adjugate_axis").numbers(&d.adjugate_axis[0], 3);
-  json.key("skew_axis").numbers(&d.skew_axis[0], 3);
-  json.key("axis").numbers(&d.axis[0], 3);
-  json.key("axis_defined").value(d.axis_defined);
+  json_axis(json, "adjugate_axis", d.adjugate_axis, d.adjugate_axis_defined);
+  json_axis(json, "skew_axis", d.skew_axis, d.skew_axis_defined);
+  json_axis(json, "axis", d.axis, d.axis_defined);
   json.key("axis_from").value(d.axis_from_skew ? "skew" : "adjugate");
   json.key("axis_note").value(axis_note(d));
   AxisAngle q = quaternion_route(r);
   json.key("quaternion_route").begin_object();
   json.key("angle_deg").value(q.angle_rad * kRadToDeg);
-  json.key("axis").numbers(&q.axis[0], 3);
+  json_axis(json, "axis", q.axis, q.axis_defined);
   json.key("angle_difference_deg").value(std::abs(q.angle_rad - d.angle_rad) * kRadToDeg);
   json.end_object();
 }
@@ -71,11 +83,11 @@ void write_trace_explanation(JsonWriter& json, const glm::dmat3& r) {
 void print_trace_explanation(std::ostream& out, const glm::dmat3& r) {
   TraceDecomposition d = decompose_rotation_matrix(r);
   out << "decomposition  the lecture's route: trace -> angle, adj(R - I) -> axis\n";
-  out << "trace        " << format_double(d.trace) << "   (= 1 + 2 cos theta)\n";
-  out << "cos_theta    " << format_double(d.cos_theta) << "   ((trace - 1) / 2)\n";
-  out << "sin_theta    " << format_double(d.sin_theta) << "   (|vec(R - R^T)| / 2)\n";
-  out << "angle_deg    " << format_double(d.angle_rad * kRadToDeg)
-      << "   (atan2(sin, cos); acos of the trace alone: " << format_double(d.acos_angle_rad * kRadToDeg) << ")\n";
+  out << "trace        " << format_text_number(d.trace) << "   (= 1 + 2 cos theta)\n";
+  out << "cos_theta    " << format_text_number(d.cos_theta) << "   ((trace - 1) / 2)\n";
+  out << "sin_theta    " << format_text_number(d.sin_theta) << "   (|vec(R - R^T)| / 2)\n";
+  out << "angle_deg    " << format_text_number(d.angle_rad * kRadToDeg)
+      << "   (atan2(sin, cos); acos of the trace alone: " << format_text_number(d.acos_angle_rad * kRadToDeg) << ")\n";
   text_matrix(out, "R - I        ", d.r_minus_i);
   text_matrix(out, "adj(R - I)   ", d.adjugate);
   out << "             (= (2 - 2 cos theta) n n^T: every column is a multiple of the axis n)\n";
@@ -83,12 +95,20 @@ void print_trace_explanation(std::ostream& out, const glm::dmat3& r) {
     out << "column " << c << "     " << text_vector(d.adjugate[c])
         << (c == d.column ? "   <- the largest diagonal entry" : "") << "\n";
   }
-  out << "column axis  " << text_vector(d.adjugate_axis) << "   (column " << d.column << " normalised, signed)\n";
-  out << "skew axis    " << text_vector(d.skew_axis) << "   (vec(R - R^T) normalised)\n";
-  out << "axis         " << text_vector(d.axis) << "   (" << axis_note(d) << ")\n";
+  out << "column axis  "
+      << (d.adjugate_axis_defined
+              ? text_vector(d.adjugate_axis) + "   (column " + std::to_string(d.column) + " normalised, signed)"
+              : std::string("undefined   (adj(R - I) = 0: R - I has rank below 2)"))
+      << "\n";
+  out << "skew axis    "
+      << (d.skew_axis_defined ? text_vector(d.skew_axis) + "   (vec(R - R^T) normalised)"
+                              : std::string("undefined   (R - R^T = 0: sin theta = 0, the identity or 180 degrees)"))
+      << "\n";
+  out << "axis         " << (d.axis_defined ? text_vector(d.axis) : std::string("undefined")) << "   (" << axis_note(d)
+      << ")\n";
   AxisAngle q = quaternion_route(r);
-  out << "check        quaternion route: " << format_double(q.angle_rad * kRadToDeg) << " degrees about "
-      << text_vector(q.axis) << "\n";
+  out << "check        quaternion route: " << format_text_number(q.angle_rad * kRadToDeg) << " degrees about "
+      << (q.axis_defined ? text_vector(q.axis) : std::string("no axis (the identity)")) << "\n";
 }
 
 void write_product_explanation(JsonWriter& json, const glm::dquat& a, const glm::dquat& b) {
@@ -106,7 +126,7 @@ void write_product_explanation(JsonWriter& json, const glm::dquat& a, const glm:
   json.key("swapped").begin_object();
   json.key("order").value("q_A q_B: B applied first");
   json.key("quat_wxyz").numbers(wxyz(swapped).data(), 4);
-  json.key("axis").numbers(&s.axis[0], 3);
+  json_axis(json, "axis", s.axis, s.axis_defined);
   json.key("angle_deg").value(s.angle_rad * kRadToDeg);
   json.end_object();
   json.key("angle_between_deg").value(angle_between(p, swapped) * kRadToDeg);
@@ -123,9 +143,10 @@ void print_product_explanation(std::ostream& out, const glm::dquat& a, const glm
   text_matrix(out, "R(q_A)       ", quat_right_matrix(a));
   out << "             p = R(q_A) q_B, q_B as a column\n";
   AxisAngle s = quat_to_axis_angle(swapped);
-  out << "q_A q_B      " << text_quat(swapped) << "   (swapped: B first; " << format_double(s.angle_rad * kRadToDeg)
-      << " degrees about " << text_vector(s.axis) << ")\n";
-  out << "difference   " << format_double(angle_between(p, swapped) * kRadToDeg)
+  out << "q_A q_B      " << text_quat(swapped) << "   (swapped: B first; "
+      << format_text_number(s.angle_rad * kRadToDeg) << " degrees about "
+      << (s.axis_defined ? text_vector(s.axis) : std::string("no axis")) << ")\n";
+  out << "difference   " << format_text_number(angle_between(p, swapped) * kRadToDeg)
       << " degrees between the rotations q_B q_A and q_A q_B (0 when they commute)\n";
 }
 
