@@ -26,7 +26,8 @@ Expected<void> parse_method(const std::string& method, PathRequest& request) {
   if (method.rfind("euler:", 0) == 0) {
     request.convention = parse_euler_convention(method.substr(6));
     if (!request.convention) {
-      return usage_error("--method \"" + method + "\": unknown Euler sequence (three of X, Y, Z, neighbours different)");
+      return usage_error("--method \"" + method +
+                         "\": unknown Euler sequence (three of X, Y, Z, neighbours different)");
     }
     request.method = PathMethod::euler;
     return {};

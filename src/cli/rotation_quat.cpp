@@ -14,7 +14,8 @@ namespace {
 
 std::string operation_names() {
   std::string names;
-  for (const QuaternionOperationInfo& info : quaternion_operations()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  for (const QuaternionOperationInfo& info : quaternion_operations())
+    names += (names.empty() ? "" : ", ") + std::string(info.name);
   return names;
 }
 

@@ -32,7 +32,7 @@ struct PathRequest {
 };
 
 struct PathSampleDetail {
-  glm::dvec3 euler_deg{0.0};      // euler: the lerped triple
+  glm::dvec3 euler_deg{0.0};       // euler: the lerped triple
   double gimbal_margin_deg = 0.0;  // euler: its middle angle's margin to lock
   glm::dmat3 raw_matrix{1.0};      // matrix: (1 - t) R1 + t R2, before the projection
   RotationCheck raw_check;         // matrix
@@ -42,13 +42,13 @@ struct PathSampleDetail {
 
 struct InterpolationPath {
   glm::dquat from{1.0, 0.0, 0.0, 0.0}, to{1.0, 0.0, 0.0, 0.0};  // unit, the typed sign kept
-  double angle_rad = 0.0;                                        // the rotation from FROM to TO, in [0, pi]
-  double dot = 1.0;                                              // q1 . q2 as typed
-  bool euler_typed = false;                  // euler: both ends typed in the convention, lerped as typed
+  double angle_rad = 0.0;                                       // the rotation from FROM to TO, in [0, pi]
+  double dot = 1.0;                                             // q1 . q2 as typed
+  bool euler_typed = false;                           // euler: both ends typed in the convention, lerped as typed
   glm::dvec3 euler_from_deg{0.0}, euler_to_deg{0.0};  // euler: the triples lerped
-  SlerpPlan arc;                             // the slerp arc (for nlerp: the shortest, which nlerp follows)
-  std::vector<OrientationSample> samples;    // steps + 1, t = 0, 1/steps, ..., 1
-  std::vector<PathSampleDetail> details;     // one per sample
+  SlerpPlan arc;                                      // the slerp arc (for nlerp: the shortest, which nlerp follows)
+  std::vector<OrientationSample> samples;             // steps + 1, t = 0, 1/steps, ..., 1
+  std::vector<PathSampleDetail> details;              // one per sample
 };
 
 // The path, or a bad_input error: the literal slerp arc between q and -q (none is defined), typed Euler

@@ -26,7 +26,8 @@ struct AxisAngleFloats {  // what an axis + angle pair is made of
 std::vector<RepresentationStorage> representation_storage() {
   return {
       {"matrix_4x4", "glm::mat4, the homogeneous matrix a shader takes", floats_in<glm::mat4>(), 16},
-      {"matrix_3x4", "glm::mat4x3, three rows of four: the 4x4 without its constant last row (the lecture's \"perhaps 12\")",
+      {"matrix_3x4",
+       "glm::mat4x3, three rows of four: the 4x4 without its constant last row (the lecture's \"perhaps 12\")",
        floats_in<glm::mat4x3>(), 12},
       {"matrix_3x3", "glm::mat3, the rotation alone", floats_in<glm::mat3>(), std::nullopt},
       {"euler", "glm::vec3, three angles (the convention is not stored)", floats_in<glm::vec3>(), 3},

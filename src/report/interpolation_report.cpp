@@ -25,16 +25,15 @@ const char* arc_taken(const SlerpPlan& arc) { return arc.long_way ? "long way" :
 std::string arc_sentence(const PathRequest& request, const SlerpPlan& arc) {
   const std::string dot = format_text_number(arc.dot), turn = format_text_number(2.0 * arc.theta_rad * kRadToDeg);
   if (arc.long_way) {
-    return "long way (--long-way): the literal arc to TO, as q1 . q2 = " + dot + " < 0; it turns " + turn +
-           " degrees";
+    return "long way (--long-way): the literal arc to TO, as q1 . q2 = " + dot + " < 0; it turns " + turn + " degrees";
   }
   if (arc.negated) {
     return "shortest: q1 . q2 = " + dot + " < 0, so it runs to -TO, the same rotation as TO; it turns " + turn +
            " degrees";
   }
-  return std::string("shortest (q1 . q2 = ") + dot + " >= 0: " +
-         (request.arc == SlerpArc::literal ? "the literal arc is the short one" : "no sign to flip") + "); it turns " +
-         turn + " degrees";
+  return std::string("shortest (q1 . q2 = ") + dot +
+         " >= 0: " + (request.arc == SlerpArc::literal ? "the literal arc is the short one" : "no sign to flip") +
+         "); it turns " + turn + " degrees";
 }
 
 bool explains(const PathRequest& request) {
@@ -171,9 +170,11 @@ void print_interpolation(std::ostream& out, const PathRequest& request, const In
   if (!labels.explain || !explains(request)) return;
   const double theta_deg = path.arc.theta_rad * kRadToDeg;
   out << "explain      q1 . q2 = " << format_text_number(path.dot);
-  if (path.arc.negated) out << "   (< 0: the shortest arc runs to -q2, so cos theta = " << format_text_number(-path.dot) << ")";
+  if (path.arc.negated)
+    out << "   (< 0: the shortest arc runs to -q2, so cos theta = " << format_text_number(-path.dot) << ")";
   out << "\n";
-  out << "theta        acos(" << format_text_number(std::cos(path.arc.theta_rad)) << ") = " << format_text_number(theta_deg)
+  out << "theta        acos(" << format_text_number(std::cos(path.arc.theta_rad))
+      << ") = " << format_text_number(theta_deg)
       << " degrees: the angle between q1 and q2 on the unit sphere of quaternions,\n"
       << "             half the " << format_text_number(2.0 * theta_deg) << "-degree rotation between them\n";
   if (request.method == PathMethod::slerp) {

@@ -39,8 +39,8 @@ LineRotation compute_line_rotation(const glm::dvec3& point, const glm::dvec3& ax
   line.quaternion = rotation_about_line_quaternion(point, axis, angle_rad);
   line.rodrigues = rotation_about_line_rodrigues(point, axis, angle_rad);
   line.basis = rotation_about_axis_basis_form(axis, angle_rad);
-  const glm::dmat4 basis4 = glm::translate(glm::dmat4(1.0), point) * glm::dmat4(line.basis.matrix) *
-                            glm::translate(glm::dmat4(1.0), -point);
+  const glm::dmat4 basis4 =
+      glm::translate(glm::dmat4(1.0), point) * glm::dmat4(line.basis.matrix) * glm::translate(glm::dmat4(1.0), -point);
   line.max_difference = std::max({max_abs_diff(line.composite, line.quaternion),
                                   max_abs_diff(line.composite, line.rodrigues), max_abs_diff(line.composite, basis4)});
   for (int c = 0; c < 4; ++c) {
@@ -98,8 +98,9 @@ void write_line_rotation(JsonWriter& json, const LineRotation& line) {
 
 void print_line_rotation(std::ostream& out, const LineRotation& line) {
   out << "line         through " << format_text_number(line.point.x) << "," << format_text_number(line.point.y) << ","
-      << format_text_number(line.point.z) << " along " << format_text_number(line.axis.x) << "," << format_text_number(line.axis.y) << ","
-      << format_text_number(line.axis.z) << ", angle " << format_text_number(line.angle_deg) << " degrees\n";
+      << format_text_number(line.point.z) << " along " << format_text_number(line.axis.x) << ","
+      << format_text_number(line.axis.y) << "," << format_text_number(line.axis.z) << ", angle "
+      << format_text_number(line.angle_deg) << " degrees\n";
   out << "alpha_deg    " << format_text_number(line.steps.alpha_rad * kRadToDeg) << "   (azimuth of the axis)\n";
   out << "beta_deg     " << format_text_number(line.steps.beta_rad * kRadToDeg) << "   (elevation of the axis)\n";
   out << "steps        in the order they act on a vertex (right to left in the product)\n";
@@ -115,7 +116,8 @@ void print_line_rotation(std::ostream& out, const LineRotation& line) {
   out << "             the same rotation through the basis (about the origin; T(p) M T(-p) about the line)\n";
   text_matrix(out, "quaternion   ", line.quaternion);
   out << "             v -> p + q (v - p) q*\n";
-  out << "max_difference " << format_text_number(line.max_difference) << "   (composite vs quaternion, Rodrigues and B Rx B^T)\n";
+  out << "max_difference " << format_text_number(line.max_difference)
+      << "   (composite vs quaternion, Rodrigues and B Rx B^T)\n";
 }
 
 }  // namespace qv

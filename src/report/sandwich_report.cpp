@@ -76,9 +76,9 @@ void write_sandwich_explanation(JsonWriter& json, const QuaternionSandwich& s) {
 void print_sandwich_explanation(std::ostream& out, const QuaternionSandwich& s) {
   const bool d = s.axis_defined;
   out << "explain      " << kFormula << "\n";
-  out << "q            " << text_quat(s.q) << "   ((cos(phi/2), sin(phi/2) r): phi = "
-      << format_text_number(s.angle_rad * kRadToDeg) << " degrees about r = " << text_vector_or_undefined(s.axis, d)
-      << ")\n";
+  out << "q            " << text_quat(s.q)
+      << "   ((cos(phi/2), sin(phi/2) r): phi = " << format_text_number(s.angle_rad * kRadToDeg)
+      << " degrees about r = " << text_vector_or_undefined(s.axis, d) << ")\n";
   out << "(0, v)       " << text_quat(s.pure) << "   (the pure quaternion of v)\n";
   out << "q (0, v)     " << text_quat(s.left) << "\n";
   out << "q (0, v) q*  " << text_quat(s.result) << "   (scalar part " << format_text_number(s.result.w)

@@ -15,7 +15,7 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS cli ENVIRONMENT QUATVIEW_GL_CHE
 # The subcommands called in-process, with their streams captured.
 add_executable(cli_command_tests ${CMAKE_CURRENT_SOURCE_DIR}/generate_command_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/info_command_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rotation_command_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/asset_paths_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/asset_paths_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rotation_lecture_test.cpp)
 target_link_libraries(cli_command_tests PRIVATE cli GTest::gtest_main)
 target_compile_definitions(cli_command_tests PRIVATE QUATVIEW_DATA_FROM_BIN="${QUATVIEW_DATA_FROM_BIN}")
 gtest_discover_tests(cli_command_tests PROPERTIES LABELS cli)

@@ -11,61 +11,20 @@
 #include "math/euler.h"
 #include "math/quaternion.h"
 #include "math/rotation_spec.h"
+#include "rotation_run.h"
 
 namespace qv {
 namespace {
 
 const double kPi = 3.141592653589793;
 
-struct CommandRun {
-  int code;
-  std::string out, err;
-};
-
-CommandRun run(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  int code = run_rotation_command(args, out, err);
-  return {code, out.str(), err.str()};
-}
-
-JsonValue run_json(std::vector<std::string> args) {
-  args.push_back("--json");
-  CommandRun r = run(args);
-  EXPECT_EQ(r.code, 0) << r.err;
-  Expected<JsonValue> parsed = parse_json(r.out);
-  EXPECT_TRUE(parsed.has_value()) << parsed.error().message << "\n" << r.out;
-  return parsed.value_or(JsonValue());
-}
-
-std::vector<double> numbers(const JsonValue* v) {
-  std::vector<double> out;
-  if (!v || !v->is_array()) return out;
-  for (const JsonValue& e : v->array) out.push_back(e.number);
-  return out;
-}
-
-glm::dquat quat_of(const JsonValue& v) {
-  std::vector<double> q = numbers(v.find("quat_wxyz"));
-  if (q.size() != 4) return glm::dquat(std::nan(""), 0, 0, 0);
-  return glm::dquat(q[0], q[1], q[2], q[3]);
-}
-
-// True when the text contains no "nan"/"inf" token (JSON would have none anyway; the table must not either).
-bool has_no_nan(const std::string& text) {
-  return text.find("nan") == std::string::npos && text.find("inf") == std::string::npos;
-}
-
-// Bad input: exit 2, nothing on stdout, exactly one line on stderr starting "quatview rotation: ".
-void expect_one_line_exit_two(const std::vector<std::string>& args) {
-  CommandRun r = run(args);
-  std::string joined;
-  for (const auto& a : args) joined += a + " ";
-  EXPECT_EQ(r.code, 2) << joined;
-  EXPECT_TRUE(r.out.empty()) << joined;
-  ASSERT_FALSE(r.err.empty()) << joined;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << joined << "-> " << r.err;
-  EXPECT_EQ(r.err.rfind("quatview rotation: ", 0), 0u) << r.err;
-}
+using test::CommandRun;
+using test::expect_one_line_exit_two;
+using test::has_no_nan;
+using test::numbers;
+using test::quat_of;
+using test::run;
+using test::run_json;
 
 TEST(RotationCommand, ConvertIssueExampleHasEveryMember) {
   JsonValue v = run_json({"convert", "euler:ZXY:30,20,10"});

@@ -564,5 +564,42 @@ TEST_F(Hostile, DegenerateQuaternionsAreNamedByTheirNorm) {
   EXPECT_TRUE(contains(small.output, ", 0, 0.8000000000000")) << small.output;
 }
 
+// The lecture's commands on hostile numbers: refused in one line naming the argument (exit 2), or answered,
+// and never a NaN or infinity in any output.
+TEST_F(Hostile, LectureCommandsNeverPrintNaN) {
+  const std::pair<std::string, std::string> refused[] = {
+      {"rotation interpolate rpy:-1e308,0,0 rpy:1e308,0,0 --method rpy", "FROM \"rpy:-1e308,0,0\""},
+      {"rotation interpolate rpy:-1e308,0,0 rpy:1e308,0,0 --method rpy --json", "differ by more than a double"},
+      {"rotation quat inverse quat:0,0,0,0", "argument 1 is the zero quaternion"},
+      {"rotation quat inverse quat:0,0,0,1e-320", "argument 1 has norm"},
+      {"rotation quat mul quat:1e308,1e308,0,0 quat:1e308,0,0,0", "overflows a double"},
+      {"rotation quat mul quat:1e308,0,0,0 quat:1e308,0,0,0 quat:0,0,0,0", "overflows a double"},
+      {"rotation quat norm quat:1e308,1e308,1e308,1e308", "overflows a double"},
+      {"rotation quat scale 1e308 quat:1e308,0,0,0", "overflows a double"},
+      {"rotation quat mul i quat:1,2", "argument 2 \"quat:1,2\""},
+      {"rotation quat mul i quat:nan,0,0,0", "argument 2"},
+      {"rotation quat sum i " + q("quat:1e400,0,0,0"), "argument 2"},
+      {"rotation interpolate quat:1,0,0,0 quat:-1,0,0,0 --method slerp --long-way", "q and -q"},
+  };
+  for (const auto& [command, named] : refused) {
+    const ProcessRun r = quatview(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_EQ(line_count(r.output), 1) << command << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, named)) << command << "\n" << r.output;
+    EXPECT_FALSE(contains(r.output, "-nan") || contains(r.output, " nan") || contains(r.output, "inf,")) << r.output;
+  }
+  for (const std::string command :
+       {"rotation interpolate rpy:-1e308,0,0 rpy:0,0,0 --method rpy --steps 3",
+        "rotation quat inverse quat:0,0,0,1e-300", "rotation quat mul quat:1e-200,0,0,0 quat:1e-200,0,0,0",
+        "rotation apply axis:0,0,1:90 1e300,-1e300,1e300 --explain",
+        "rotation interpolate quat:1,0,0,0 quat:-0.9999999,0.0001,0,0 --method slerp --long-way --explain"}) {
+    for (const std::string format : {"", " --json"}) {
+      const ProcessRun r = quatview(command + format);
+      EXPECT_EQ(r.exit_code, 0) << command << format << "\n" << r.output;
+      EXPECT_FALSE(contains(r.output, "nan") || contains(r.output, "inf")) << command << format << "\n" << r.output;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace qv
