@@ -28,8 +28,7 @@ Expected<void> rotation_apply(const std::vector<std::string>& args, std::ostream
 
 // change-basis SPEC x,y,z: the lecture's link between a rotation and a change of basis. R's columns u, v, w
 // are the new axes written in xyz; p_uvw = R^T p_xyz is the same point in uvw coordinates, R p a different
-// point; beside them the orthogonality facts of the matrix (the one typed for matrix: and basis:, else the
-// rotation's).
+// point; beside them the orthogonality facts of the matrix (report/change_basis_report.h).
 Expected<void> rotation_change_basis(const std::vector<std::string>& args, std::ostream& out);
 
 // interpolate FROM TO --method M [--steps N] [--controls B C] [--long-way] [--explain]: the samples of one
@@ -41,11 +40,11 @@ Expected<void> rotation_interpolate(const std::vector<std::string>& args, std::o
 Expected<void> rotation_about_axis(const std::vector<std::string>& args, std::ostream& out);
 
 // flops: the exact multiply and add counts of math/rotation_ops.h (math/flop_count.h) beside the lecture's
-// figures, and the floats each representation stores.
+// figures, and the floats each representation stores (math/representation_storage.h, report/flops_report.h).
 Expected<void> rotation_flops(const std::vector<std::string>& args, std::ostream& out);
 
 // quat OP OPERAND...: the algebra of H (math/quaternion_algebra.h), worked: conjugate, norm, inverse, sum,
-// scale, mul of any number of factors left to right.
+// scale, mul of any number of factors left to right, printed by report/quaternion_algebra_report.h.
 Expected<void> rotation_quat(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace qv
