@@ -48,12 +48,13 @@ ChangeBasis compute_change_basis(const std::string& input, const glm::dmat3& r, 
   c.uvw = glm::transpose(r) * p;
   c.rotated = r * p;
   c.finite = all_finite(c.uvw) && all_finite(c.rotated) && std::isfinite(glm::length(p));
-  c.facts = typed ? change_basis_facts("the matrix as typed", *typed, p) : change_basis_facts("the rotation's matrix", r, p);
+  c.facts =
+      typed ? change_basis_facts("the matrix as typed", *typed, p) : change_basis_facts("the rotation's matrix", r, p);
   return c;
 }
 
 void write_change_basis(JsonWriter& json, const ChangeBasis& c) {
-    json.key("input").value(c.input);
+  json.key("input").value(c.input);
   json.key("point_xyz").numbers(&c.p[0], 3);
   json.key("point_uvw").numbers(&c.uvw[0], 3);
   json.key("rotated").numbers(&c.rotated[0], 3);
@@ -100,7 +101,8 @@ void print_change_basis(std::ostream& out, const ChangeBasis& c) {
   out << "det R        " << format_text_number(c.facts.det) << "   (+1: a rotation; -1 would be a reflection)\n";
   out << "|u| |v| |w|  " << text_vector(c.facts.column_norms) << "\n";
   out << "u.v v.w w.u  " << text_vector(c.facts.column_dots) << "\n";
-  out << "lengths      |p| = " << format_text_number(c.facts.p_length) << "   |R p| = " << format_text_number(c.facts.rp_length)
+  out << "lengths      |p| = " << format_text_number(c.facts.p_length)
+      << "   |R p| = " << format_text_number(c.facts.rp_length)
       << "   |R^T p| = " << format_text_number(c.facts.rtp_length) << "\n";
   out << "angles       p . (x, y, z) = " << text_vector(c.facts.p_dot_axes) << "\n"
       << "             (R p) . (u, v, w) = " << text_vector(c.facts.rp_dot_raxes) << "\n";

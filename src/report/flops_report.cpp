@@ -8,12 +8,12 @@ namespace qv {
 namespace {
 
 const char* kNote =
-      "counted by running the same templated code (math/rotation_ops.h, GLM's operators) on a scalar type that "
-      "counts * and / as mul, + and - as add; sin and cos are given, negation is free";
+    "counted by running the same templated code (math/rotation_ops.h, GLM's operators) on a scalar type that "
+    "counts * and / as mul, + and - as add; sin and cos are given, negation is free";
 const char* kAxisAngleNote =
-      "axis_angle_vector counts the lecture's own formula v + sin(phi) r x v + (1 - cos(phi)) r x (r x v): two "
-      "cross products (6 mul, 3 add each), two vector scalings (3 mul each), 1 - cos(phi) (1 add) and two vector "
-      "sums (3 add each) = 31; the slide's 40 is given without a derivation and is not what this formula costs";
+    "axis_angle_vector counts the lecture's own formula v + sin(phi) r x v + (1 - cos(phi)) r x (r x v): two "
+    "cross products (6 mul, 3 add each), two vector scalings (3 mul each), 1 - cos(phi) (1 add) and two vector "
+    "sums (3 add each) = 31; the slide's 40 is given without a derivation and is not what this formula costs";
 const char* kStorageNote = "floats = sizeof of the GLM type that stores the representation / sizeof(float)";
 
 }  // namespace

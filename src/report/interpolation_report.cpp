@@ -40,11 +40,6 @@ bool explains(const PathRequest& request) {
   return request.method == PathMethod::slerp || request.method == PathMethod::nlerp;
 }
 
-std::string text_quat(const glm::dquat& q) {
-  return format_text_number(q.w) + "," + format_text_number(q.x) + "," + format_text_number(q.y) + "," +
-         format_text_number(q.z);
-}
-
 }  // namespace
 
 void write_interpolation(JsonWriter& json, const PathRequest& request, const InterpolationPath& path,
@@ -155,7 +150,7 @@ void print_interpolation(std::ostream& out, const PathRequest& request, const In
     const OrientationSample& s = path.samples[n];
     out << format_text_number(s.t) << "  ";
     if (s.q) {
-      out << text_quat(*s.q) << "  " << format_text_number(s.angle_from_start_rad * kRadToDeg);
+      out << text_quat(*s.q, ",") << "  " << format_text_number(s.angle_from_start_rad * kRadToDeg);
     } else {
       out << "(singular: no nearest rotation)  -";
     }

@@ -41,4 +41,14 @@ std::string spec_vector(const glm::dvec3& v) {
   return format_text_number(v.x) + "," + format_text_number(v.y) + "," + format_text_number(v.z);
 }
 
+void json_quat(JsonWriter& json, const glm::dquat& q) {
+  const double wxyz[4] = {q.w, q.x, q.y, q.z};
+  json.numbers(wxyz, 4);
+}
+
+std::string text_quat(const glm::dquat& q, const char* separator) {
+  return format_text_number(q.w) + separator + format_text_number(q.x) + separator + format_text_number(q.y) +
+         separator + format_text_number(q.z);
+}
+
 }  // namespace qv

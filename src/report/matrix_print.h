@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
@@ -22,5 +23,11 @@ void text_matrix(std::ostream& out, const std::string& label, const glm::dmat4& 
 // "x  y  z" and "x,y,z".
 std::string text_vector(const glm::dvec3& v);
 std::string spec_vector(const glm::dvec3& v);
+
+// [w, x, y, z] as the next JSON value.
+void json_quat(JsonWriter& json, const glm::dquat& q);
+
+// "w  x  y  z" (or joined by `separator`).
+std::string text_quat(const glm::dquat& q, const char* separator = "  ");
 
 }  // namespace qv

@@ -2,21 +2,12 @@
 
 #include <cmath>
 
+#include "report/matrix_print.h"
 #include "report/text_number.h"
 
 namespace qv {
 
 namespace {
-
-void json_quat(JsonWriter& json, const glm::dquat& q) {
-  double wxyz[4] = {q.w, q.x, q.y, q.z};
-  json.numbers(wxyz, 4);
-}
-
-std::string components(const glm::dquat& q) {
-  return format_text_number(q.w) + "  " + format_text_number(q.x) + "  " + format_text_number(q.y) + "  " +
-         format_text_number(q.z);
-}
 
 // "(name)" padded to the label column.
 std::string label(const std::string& name) {
@@ -83,7 +74,7 @@ void print_quaternion_result(std::ostream& out, const QuaternionOperationInfo& i
     out << "result       " << format_text_number(result.value.w) << "   (a real number: the quaternion "
         << format_text_number(result.value.w) << " + 0i + 0j + 0k)\n";
   } else {
-    out << "result       " << algebraic_form(result.value) << "   (w, x, y, z = " << components(result.value) << ")\n";
+    out << "result       " << algebraic_form(result.value) << "   (w, x, y, z = " << text_quat(result.value) << ")\n";
   }
 }
 

@@ -1,6 +1,5 @@
 #include "report/rotation_explain.h"
 
-#include <array>
 #include <cmath>
 #include <string>
 
@@ -41,13 +40,6 @@ void json_axis(JsonWriter& json, const std::string& key, const glm::dvec3& axis,
     json.key(key).null();
   }
   json.key(key + "_defined").value(defined);
-}
-
-std::array<double, 4> wxyz(const glm::dquat& q) { return {q.w, q.x, q.y, q.z}; }
-
-std::string text_quat(const glm::dquat& q) {
-  return format_text_number(q.w) + "  " + format_text_number(q.x) + "  " + format_text_number(q.y) + "  " +
-         format_text_number(q.z);
 }
 
 }  // namespace
@@ -114,9 +106,12 @@ void print_trace_explanation(std::ostream& out, const glm::dmat3& r) {
 void write_product_explanation(JsonWriter& json, const glm::dquat& a, const glm::dquat& b) {
   glm::dquat p = b * a, swapped = a * b;
   json.key("order").value("p = q_B q_A: A is applied first");
-  json.key("q_a").numbers(wxyz(a).data(), 4);
-  json.key("q_b").numbers(wxyz(b).data(), 4);
-  json.key("product").numbers(wxyz(p).data(), 4);
+  json.key("q_a");
+  json_quat(json, a);
+  json.key("q_b");
+  json_quat(json, b);
+  json.key("product");
+  json_quat(json, p);
   json.key("left_matrix");
   json_matrix(json, quat_left_matrix(b));
   json.key("right_matrix");
@@ -125,7 +120,8 @@ void write_product_explanation(JsonWriter& json, const glm::dquat& a, const glm:
   AxisAngle s = quat_to_axis_angle(swapped);
   json.key("swapped").begin_object();
   json.key("order").value("q_A q_B: B applied first");
-  json.key("quat_wxyz").numbers(wxyz(swapped).data(), 4);
+  json.key("quat_wxyz");
+  json_quat(json, swapped);
   json_axis(json, "axis", s.axis, s.axis_defined);
   json.key("angle_deg").value(s.angle_rad * kRadToDeg);
   json.end_object();

@@ -19,8 +19,8 @@ const char* kFormula = "v' = q (0, v) q*: v as the pure quaternion (0, v), then 
 const char* kSplitFormula = "v' = m + sin(phi) r x v + cos(phi) (-r x (r x v)), m = v + r x (r x v)";
 
 void json_quat(JsonWriter& json, const char* key, const glm::dquat& q) {
-  double wxyz[4] = {q.w, q.x, q.y, q.z};
-  json.key(key).numbers(wxyz, 4);
+  json.key(key);
+  json_quat(json, q);
 }
 
 void json_vector_or_null(JsonWriter& json, const char* key, const glm::dvec3& v, bool defined) {
@@ -29,11 +29,6 @@ void json_vector_or_null(JsonWriter& json, const char* key, const glm::dvec3& v,
   } else {
     json.key(key).null();
   }
-}
-
-std::string text_quat(const glm::dquat& q) {
-  return format_text_number(q.w) + "  " + format_text_number(q.x) + "  " + format_text_number(q.y) + "  " +
-         format_text_number(q.z);
 }
 
 std::string text_vector_or_undefined(const glm::dvec3& v, bool defined) {
