@@ -21,15 +21,15 @@ const char* rotation_usage() {
                                  and the slide's split v' = m + sin(phi) r x v + cos(phi) (v - m)
   change-basis SPEC x,y,z        the point in the rotated axes' coordinates, R^T p (and R p beside it)
   interpolate FROM TO --method euler:SEQ|rpy|ypr|matrix|nlerp|slerp|bezier [--controls B C] [--steps N]
-              [--long-way] [--explain]
-                                 N + 1 samples at t = 0, 1/N, ..., 1 (N defaults to 10), with the angle
-                                 travelled and the angular speed; the quaternions keep their sign along
-                                 the path (q and -q are the same rotation); Euler triples typed in the
-                                 method's convention are lerped as typed; bezier needs the two middle
-                                 controls; slerp says which arc it took, --long-way takes the literal arc
-                                 to TO (the long way when q1 . q2 < 0); --explain (slerp, nlerp) shows
-                                 q1 . q2, theta = acos of it (half the rotation angle), slerp's weights or
-                                 nlerp's unnormalised length per sample
+                                 [--long-way] [--explain]: N + 1 samples at t = 0, 1/N, ..., 1 (N
+                                 defaults to 10), with the angle travelled and the angular speed; the
+                                 quaternions keep their sign along the path (q and -q are the same
+                                 rotation); Euler triples typed in the method's convention are lerped as
+                                 typed; bezier needs the two middle controls; slerp says which arc it
+                                 took, --long-way takes the literal arc to TO (the long way when
+                                 q1 . q2 < 0); --explain (slerp, nlerp) shows q1 . q2, theta = acos of
+                                 it (half the rotation angle), slerp's weights or nlerp's unnormalised
+                                 length per sample
   about-axis --axis x,y,z --angle DEG [--point x,y,z]
                                  the 4x4 rotation about the line through the point (default the origin),
                                  by the 7-step composite, Rodrigues, the quaternion form and B Rx B^T

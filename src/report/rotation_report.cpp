@@ -107,7 +107,7 @@ void write_rotation_report(JsonWriter& json, const glm::dquat& input) {
 namespace {
 
 const char* kTypedNote =
-    "typed as -q of quat_wxyz: q and -q are the same rotation (the unit quaternions cover the rotations twice)";
+    "typed as -q of quat_wxyz: q and -q are the same rotation; the unit quaternions cover the rotations twice";
 
 }  // namespace
 
