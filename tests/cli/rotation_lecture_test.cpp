@@ -1,8 +1,8 @@
 // The lecture's operations as `quatview rotation` shows them (G. Zachmann, "Rotationen"): the quaternion
 // algebra, the sandwich q (0, v) q*, the double cover in interpolation, undefined axes and rounded text.
 // Expected values are worked by hand from the slides' formulas (noted beside each), not taken from output.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
@@ -56,8 +56,8 @@ TEST(RotationQuat, ConjugateNormInverseSumScaleByHand) {
   JsonValue norm = run_json({"quat", "norm", "quat:1,2,3,4"});
   expect_numbers(norm.find("result"), {std::sqrt(30.0), 0, 0, 0}, 1e-15, "norm");
   EXPECT_TRUE(norm.find("is_scalar")->boolean);
-  expect_numbers(run_json({"quat", "inverse", "quat:1,2,3,4"}).find("result"), {1 / 30.0, -2 / 30.0, -3 / 30.0, -4 / 30.0},
-                 3e-17, "inverse = q* / |q|^2");
+  expect_numbers(run_json({"quat", "inverse", "quat:1,2,3,4"}).find("result"),
+                 {1 / 30.0, -2 / 30.0, -3 / 30.0, -4 / 30.0}, 3e-17, "inverse = q* / |q|^2");
   expect_numbers(run_json({"quat", "sum", "quat:1,2,3,4", "k"}).find("result"), {1, 2, 3, 5}, 0, "sum");
   expect_numbers(run_json({"quat", "scale", "-0.5", "quat:1,2,3,4"}).find("result"), {-0.5, -1, -1.5, -2}, 0, "scale");
   EXPECT_NE(run({"quat", "mul", "quat:1,2,3,4", "quat:5,6,7,8"}).out.find("-60 + 12i + 30j + 24k"), std::string::npos);
@@ -139,22 +139,21 @@ TEST(RotationInterpolate, SlerpSamplesStayOnOneSideAndEndAtMinusTo) {
   ASSERT_TRUE(samples && samples->array.size() == 5);
   for (const JsonValue& s : samples->array) EXPECT_LT(numbers(s.find("quat_wxyz"))[3], 0.0);
   expect_numbers(samples->array[2].find("quat_wxyz"), {0, 0, 0, -1}, 1e-15, "midpoint");
-  expect_numbers(samples->array[4].find("quat_wxyz"), {-std::cos(50 * kDeg), 0, 0, -std::sin(50 * kDeg)}, 1e-15,
-                 "-TO");
+  expect_numbers(samples->array[4].find("quat_wxyz"), {-std::cos(50 * kDeg), 0, 0, -std::sin(50 * kDeg)}, 1e-15, "-TO");
   EXPECT_EQ(v.find("arc")->find("taken")->string, "shortest");
   EXPECT_TRUE(v.find("arc")->find("negated_to")->boolean);
   EXPECT_NEAR(v.find("arc")->find("turn_deg")->number, 160, 1e-12);
 }
 
 TEST(RotationInterpolate, LongWayTakesTheLiteralArcAndSaysSo) {
-  JsonValue v = run_json(
-      {"interpolate", "axis:0,0,1:-100", "axis:0,0,1:100", "--method", "slerp", "--steps", "4", "--long-way"});
+  JsonValue v =
+      run_json({"interpolate", "axis:0,0,1:-100", "axis:0,0,1:100", "--method", "slerp", "--steps", "4", "--long-way"});
   EXPECT_EQ(v.find("arc")->find("taken")->string, "long way");
   EXPECT_NEAR(v.find("arc")->find("turn_deg")->number, 200, 1e-12);
   // The other way round: through the identity, 50 degrees per step.
   expect_numbers(v.find("samples")->array[2].find("quat_wxyz"), {1, 0, 0, 0}, 1e-15, "midpoint");
-  expect_numbers(v.find("samples")->array[4].find("quat_wxyz"), {std::cos(50 * kDeg), 0, 0, std::sin(50 * kDeg)},
-                 1e-15, "TO as typed");
+  expect_numbers(v.find("samples")->array[4].find("quat_wxyz"), {std::cos(50 * kDeg), 0, 0, std::sin(50 * kDeg)}, 1e-15,
+                 "TO as typed");
   test::CommandRun text =
       run({"interpolate", "axis:0,0,1:-100", "axis:0,0,1:100", "--method", "slerp", "--steps", "4", "--long-way"});
   EXPECT_NE(text.out.find("arc          long way"), std::string::npos) << text.out;
@@ -166,8 +165,8 @@ TEST(RotationInterpolate, LongWayTakesTheLiteralArcAndSaysSo) {
 TEST(RotationInterpolate, ExplainShowsTheDotThetaAndTheWeights) {
   // Identity -> 160 about z, q2 = (cos 80, 0, 0, sin 80): q1 . q2 = cos 80, theta = 80 degrees = half of 160;
   // at t = 1/2 each weight is sin 40 / sin 80 (by hand).
-  JsonValue v = run_json({"interpolate", "quat:1,0,0,0", "axis:0,0,1:160", "--method", "slerp", "--steps", "2",
-                          "--explain"});
+  JsonValue v =
+      run_json({"interpolate", "quat:1,0,0,0", "axis:0,0,1:160", "--method", "slerp", "--steps", "2", "--explain"});
   const JsonValue* e = v.find("explain");
   ASSERT_TRUE(e);
   EXPECT_NEAR(e->find("dot")->number, std::cos(80 * kDeg), 1e-15);
@@ -177,8 +176,8 @@ TEST(RotationInterpolate, ExplainShowsTheDotThetaAndTheWeights) {
                  {std::sin(40 * kDeg) / std::sin(80 * kDeg), std::sin(40 * kDeg) / std::sin(80 * kDeg)}, 1e-15,
                  "weights at 1/2");
   // nlerp: |(q1 + q2) / 2| = cos(theta / 2) for unit q1, q2 theta apart; 90 degrees about x: theta = 45.
-  JsonValue n = run_json({"interpolate", "quat:1,0,0,0", "axis:1,0,0:90", "--method", "nlerp", "--steps", "2",
-                          "--explain"});
+  JsonValue n =
+      run_json({"interpolate", "quat:1,0,0,0", "axis:1,0,0:90", "--method", "nlerp", "--steps", "2", "--explain"});
   const JsonValue* lengths = n.find("explain")->find("samples");
   EXPECT_NEAR(lengths->array[0].find("lerp_length")->number, 1.0, 1e-15);
   EXPECT_NEAR(lengths->array[1].find("lerp_length")->number, std::cos(22.5 * kDeg), 1e-15);
