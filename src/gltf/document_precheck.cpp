@@ -109,6 +109,10 @@ Expected<DocumentFacts> precheck_document(std::string_view json, const GlbChunks
   if (!root.is_object()) {
     return fail(ErrorKind::bad_input, "the JSON document is not an object");
   }
+  // Before any value is read: tinygltf keeps a repeated key's last value, every check here its first.
+  if (const std::string repeated = first_repeated_key(root); !repeated.empty()) {
+    return fail(ErrorKind::bad_input, repeated + ": the key appears twice in one object (which value is meant?)");
+  }
 
   // --- asset ---
   const JsonValue* asset = root.find("asset");

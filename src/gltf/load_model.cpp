@@ -35,6 +35,11 @@ std::string folder_of(const std::string& path) {
   return path.substr(0, slash);
 }
 
+std::string file_name_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
 void report(const LoadOptions& options, float fraction) {
   if (options.progress) options.progress(fraction);
 }
@@ -201,9 +206,10 @@ Expected<LoadedModel> guarded(const std::string& name, const std::function<Expec
 Expected<LoadedModel> load_model(const std::string& path, const LoadOptions& options) {
   return guarded(path, [&]() -> Expected<LoadedModel> {
     report(options, 0.0f);
-    Expected<std::vector<std::uint8_t>> file = read_regular_file(path, options.max_bytes);
-    if (!file) return fail_with_prefix(path + ": ", file.error());
+    // The folder first, the file relative to it: everything the model reads comes from that one folder.
     const ModelFolder folder(folder_of(path));
+    Expected<std::vector<std::uint8_t>> file = folder.read_model_file(file_name_of(path), options.max_bytes);
+    if (!file) return fail_with_prefix(path + ": ", file.error());
     return load_bytes(&*file, file->data(), file->size(), path, folder, options);
   });
 }

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -23,8 +24,13 @@ int hex_value(char c) {
   return -1;
 }
 
-// realpath() of an existing path, or empty.
-std::string canonical_path(const std::string& path) {
+// The path of an open folder as the kernel names it now (/proc/self/fd), else realpath() of the name it
+// was opened by; empty when neither works.
+std::string canonical_path(int fd, const std::string& path) {
+  char link[64], target[PATH_MAX + 1];
+  std::snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
+  const ssize_t length = ::readlink(link, target, PATH_MAX);
+  if (length > 0 && target[0] == '/') return std::string(target, std::size_t(length));
   char* resolved = ::realpath(path.c_str(), nullptr);
   if (!resolved) return {};
   std::string result(resolved);
@@ -152,24 +158,29 @@ bool percent_decode(const std::string& text, std::string* out) {
 
 bool is_data_uri(const std::string& uri) { return uri.compare(0, 5, "data:") == 0; }
 
-Expected<std::vector<std::uint8_t>> read_regular_file(const std::string& path, std::uint64_t max_bytes) {
-  struct stat info {};
-  const Expected<int> opened = open_regular_file(path, &info);
-  if (!opened) return fail(opened.error());
-  Expected<std::vector<std::uint8_t>> bytes = read_descriptor(*opened, info, max_bytes);
-  ::close(*opened);
-  return bytes;
-}
-
 ModelFolder::ModelFolder(const std::string& folder) {
   if (folder.empty()) return;
   fd_ = ::open(folder.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
+  open_errno_ = errno;
   // The name is for tinygltf's joined paths and for messages; the descriptor is what files are opened by.
-  if (fd_ >= 0) canonical_ = canonical_path(folder);
+  if (fd_ >= 0) canonical_ = canonical_path(fd_, folder);
   if (canonical_.empty() && fd_ >= 0) {
+    open_errno_ = errno;
     ::close(fd_);
     fd_ = -1;
   }
+}
+
+Expected<std::vector<std::uint8_t>> ModelFolder::read_model_file(const std::string& name,
+                                                                 std::uint64_t max_bytes) const {
+  if (fd_ < 0) return fail(ErrorKind::bad_input, std::string("cannot open its folder: ") + std::strerror(open_errno_));
+  const int fd = ::openat(fd_, name.empty() ? "." : name.c_str(), k_file_flags);
+  if (fd < 0) return fail(ErrorKind::bad_input, std::string("cannot open: ") + std::strerror(errno));
+  struct stat info {};
+  Expected<std::vector<std::uint8_t>> bytes =
+      check_regular_descriptor(fd, &info).and_then([&] { return read_descriptor(fd, info, max_bytes); });
+  ::close(fd);
+  return bytes;
 }
 
 ModelFolder::~ModelFolder() {

@@ -1,6 +1,8 @@
 // model_folder.h: the files a model may read. A URI in a glTF file is a relative reference (RFC 3986)
 // that may be percent-encoded and UTF-8; it may name only a regular file beneath the folder of the model
-// file. The folder is opened once, and every file is opened relative to that descriptor with no symlink
+// file. The folder is opened once, first, and the model file itself is opened relative to it, so a folder
+// renamed or exchanged (renameat2 RENAME_EXCHANGE) during the load cannot pair the model with another
+// folder's files. Every file is opened relative to that descriptor with no symlink
 // or `..` leaving it: openat2() with RESOLVE_BENEATH where the kernel has it (Linux 5.6+), else one
 // component at a time with O_NOFOLLOW (then no symlink is followed at all). Every check (regular file,
 // size) is made with fstat on the descriptor that is then read, so swapping a name for a symlink between
@@ -26,10 +28,6 @@ bool percent_decode(const std::string& text, std::string* out);
 // True for "data:..." URIs.
 bool is_data_uri(const std::string& uri);
 
-// Reads a whole regular file of at most max_bytes (checked from fstat before reading). The open does not
-// block (a FIFO is refused, not waited on). The error does not name the file.
-Expected<std::vector<std::uint8_t>> read_regular_file(const std::string& path, std::uint64_t max_bytes);
-
 class ModelFolder {
  public:
   // `folder` empty: a model from memory, which may read no file at all.
@@ -38,7 +36,15 @@ class ModelFolder {
   ModelFolder(const ModelFolder&) = delete;
   ModelFolder& operator=(const ModelFolder&) = delete;
 
+  // The folder's absolute path as its descriptor names it now (for tinygltf's joined paths and messages;
+  // files are opened by the descriptor, never by this name).
   const std::string& canonical() const { return canonical_; }
+
+  // Reads the model file `name` (one path component, "" for the folder itself; a symlink there is
+  // followed, as the user named it) relative to the folder's descriptor, at most max_bytes. The error
+  // does not name the file: "cannot open: No such file or directory", "is a FIFO (named pipe), not a
+  // regular file".
+  Expected<std::vector<std::uint8_t>> read_model_file(const std::string& name, std::uint64_t max_bytes) const;
 
   // The decoded path of `uri` (as written in the file, still percent-encoded) relative to the folder,
   // or an error saying why: "absolute paths are refused", "the URI scheme 'file:' is refused", ...
@@ -64,6 +70,7 @@ class ModelFolder {
 
   std::string canonical_;  // no trailing slash; empty when there is no folder
   int fd_ = -1;            // the folder, O_PATH
+  int open_errno_ = 0;     // why the folder did not open
 };
 
 }  // namespace qv

@@ -29,6 +29,12 @@ struct JsonValue {
   const JsonValue* find(const std::string& key) const;
 };
 
+// The JSON path of the first member whose key an earlier member of the same object already has
+// ("accessors[0].count"; keys compared after unescaping), or empty when no object repeats a key. RFC 8259
+// leaves repeated keys to the reader and readers differ (one keeps the first value, another the last), so
+// a document that two readers read is refused with this path.
+std::string first_repeated_key(const JsonValue& value);
+
 // "null", "boolean", ...: for error messages.
 const char* kind_name(JsonValue::Kind kind);
 

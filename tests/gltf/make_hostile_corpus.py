@@ -297,6 +297,11 @@ case("deep_hierarchy.gltf", "warning", "",  # 100,000 nested nodes: walked witho
 case("cap_vertices.gltf", "error", "the scene has 100000000 vertices, over the cap of 67108864",
      mutate(lambda d: (d["accessors"][0].update(count=100000000), d["accessors"][0].pop("bufferView"))))
 
+# --- a key twice in one object: tinygltf reads the last value, a check that reads the first is fooled ---
+case("duplicate_count.gltf", "error", "accessors[1].count: the key appears twice in one object",
+     embedded(base_doc()).replace('"count": 3, "type": "SCALAR"', '"count": 3, "count": 4294967295, "type": "SCALAR"'))
+case("duplicate_key_escaped.gltf", "error", "meshes[0].primitives[0].attributes.POSITION: the key appears twice",
+     embedded(base_doc()).replace('"POSITION": 0', '"POSITION": 0, "POSIT\\u0049ON": 0'))
 # --- damage that costs a part, not the model ---
 case("texture_corrupt.glb", "warning", "images[0]: not a PNG or JPEG image that decodes; drawn untextured",
      textured(image_bytes=b"\x89PNG\r\n\x1a\nthis is not a png at all"))

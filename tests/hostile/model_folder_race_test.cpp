@@ -1,7 +1,11 @@
-// model_folder_race_test.cpp: an attacker swaps a buffer file for a symlink to a file outside the model's
-// folder while the model loads, over and over. Before, the folder check and the open were separate
-// steps and 100 of 1500 loads read the outside file; now every file is opened beneath the folder's
-// descriptor and checked on that descriptor, so no load may ever see the outside bytes.
+// model_folder_race_test.cpp: attackers change the model's folder while the model loads, over and over.
+// One swaps a buffer file for a symlink to a file outside the folder: before, the folder check and the
+// open were separate steps and 100 of 1500 loads read the outside file; now every file is opened beneath
+// the folder's descriptor and checked on that descriptor. The other exchanges the whole folder with
+// another (renameat2 RENAME_EXCHANGE): before, the model file was opened by its path and the folder by
+// its path again afterwards, and about one load in fifteen took its buffer from the other folder; now the
+// folder is opened first and the model file relative to it, so a load sees one folder or the other.
+#include <fcntl.h>
 #include <stdio.h>
 #include <unistd.h>
 
@@ -23,6 +27,51 @@ void write_floats(const std::string& path, float scale) {
   const float positions[9] = {0, 0, 0, scale, 0, 0, 0, scale, 0};
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(positions), sizeof positions);
+}
+
+// One triangle `width` wide from buf.bin, and the folder's name as the generator.
+std::string scene_reading_buf(const std::string& generator) {
+  return R"({"asset":{"version":"2.0","generator":")" + generator +
+         R"("},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"buffers":[{"byteLength":36,"uri":"buf.bin"}],)"
+         R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+         R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})";
+}
+
+TEST(ModelFolderRace, AnExchangedFolderNeverMixesTwoModels) {
+  TempFolder folder;
+  namespace fs = std::filesystem;
+  // Folder "a" holds model a and its 1-wide triangle, "b" model b and a 1000-wide one, under the same names.
+  for (const auto& [name, width] : {std::pair<std::string, float>{"a", 1.0f}, {"b", 1000.0f}}) {
+    fs::create_directory(folder.file(name));
+    write_floats(folder.file(name + "/buf.bin"), width);
+    std::ofstream(folder.file(name + "/scene.gltf")) << scene_reading_buf(name);
+  }
+  std::atomic<bool> stop{false};
+  std::atomic<int> exchanges{0};
+  std::thread attacker([&] {
+    const int parent = ::open(folder.path().c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
+    while (!stop.load()) {
+      if (::renameat2(parent, "a", parent, "b", RENAME_EXCHANGE) == 0) ++exchanges;
+    }
+    ::close(parent);
+  });
+  int loaded = 0, from_a = 0, mixed = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Expected<LoadedModel> result = load_model(folder.file("a/scene.gltf"));
+    if (!result.has_value()) continue;
+    ++loaded;
+    const bool model_a = result->summary.generator == "a";
+    const bool buffer_a = result->mesh.bounds.max.x < 10.0f;
+    from_a += model_a;
+    mixed += model_a != buffer_a;
+  }
+  stop = true;
+  attacker.join();
+  ASSERT_GT(exchanges.load(), 0) << "renameat2(RENAME_EXCHANGE) is not supported here";
+  EXPECT_EQ(mixed, 0) << "of " << loaded << " loads, " << from_a << " of model a";
+  EXPECT_GT(from_a, 0);
+  EXPECT_LT(from_a, loaded) << "the attacker never won a race: the test tested nothing";
 }
 
 TEST(ModelFolderRace, ASwappedSymlinkNeverReadsOutside) {

@@ -50,6 +50,26 @@ TEST(JsonParse, DeepNestingIsRefusedNotRecursedInto) {
   EXPECT_TRUE(parse_json(ok, 64).has_value());
 }
 
+TEST(JsonValue, ARepeatedKeyIsNamedByItsPath) {
+  // Written by hand: the paths are the ones a reader of the text would give.
+  const struct {
+    const char* text;
+    const char* path;
+  } cases[] = {
+      {R"({"a":1,"b":2})", ""},
+      {R"({"a":1,"a":2})", "a"},
+      {R"({"accessors":[{"count":3},{"count":3,"type":"SCALAR","count":4294967295}]})", "accessors[1].count"},
+      {R"({"x":{"y":[[{"k":1,"\u006b":2}]]}})", "x.y[0][0].k"},  // the same key after unescaping
+      {R"([{"a":1},{"a":1}])", ""},                              // equal objects in an array are no repeat
+      {R"({"a":{"b":1},"c":{"b":1}})", ""},
+  };
+  for (const auto& c : cases) {
+    Expected<JsonValue> parsed = parse_json(c.text);
+    ASSERT_TRUE(parsed.has_value()) << c.text;
+    EXPECT_EQ(first_repeated_key(*parsed), c.path) << c.text;
+  }
+}
+
 TEST(JsonWriter, DoublesAndFloatsRoundTripExactly) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1e6, 1e6);
