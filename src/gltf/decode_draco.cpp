@@ -7,12 +7,21 @@
 #include <draco/compression/decode.h>
 
 #include "gltf/accessor_reader.h"
+#include "gltf/draco_header.h"
 #include "gltf/extension_value.h"
 
 namespace qv {
 namespace {
 
 std::string str(std::uint64_t value) { return std::to_string(value); }
+
+// What a stream may declare per byte of itself. A regular grid of 8 million triangles compressed as hard
+// as libdraco 1.5 can (speed 0, 11-bit positions) is 69 triangles per byte, a 2-bit one 500; real meshes
+// at the default speed are 1 to 4. A stream declaring more is a bomb, not a mesh.
+constexpr std::uint64_t k_draco_elements_per_byte = 256;
+// libdraco's own tables while it decodes (corner table, attribute values, the mesh): about 59 bytes per
+// triangle measured on that grid; counted against the byte cap before it runs.
+constexpr std::uint64_t k_draco_bytes_per_face = 64;
 
 int type_components(int type) {
   switch (type) {
@@ -77,8 +86,11 @@ class DracoDecoder {
       return refuse("bufferView " + str(view_index) + " ends past its buffer (" + str(data.size()) + " bytes)");
     }
 
+    const unsigned char* stream = data.data() + view.byteOffset;
+    if (!counts_fit(stream, view.byteLength, *primitive, ext.Get("attributes"))) return false;
+
     draco::DecoderBuffer buffer;
-    buffer.Init(reinterpret_cast<const char*>(data.data() + view.byteOffset), view.byteLength);
+    buffer.Init(reinterpret_cast<const char*>(stream), view.byteLength);
     draco::Decoder decoder;
     auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
     if (!decoded.ok()) return refuse("the stream does not decode (draco: " + decoded.status().error_msg_string() + ")");
@@ -183,6 +195,41 @@ class DracoDecoder {
   }
 
  private:
+  // The counts the stream's header declares, against the accessors, the stream's size and the byte cap,
+  // before libdraco allocates anything from them.
+  bool counts_fit(const unsigned char* stream, std::size_t size, const tinygltf::Primitive& primitive,
+                  const tinygltf::Value& attributes) {
+    const Expected<DracoCounts> counts = read_draco_counts(stream, size);
+    if (!counts) return refuse("the stream does not decode (" + counts.error().message + ")");
+    const std::uint64_t corners = std::uint64_t(counts->faces) * 3;
+    const tinygltf::Accessor& indices = model_.accessors[size_t(primitive.indices)];
+    if (corners != indices.count) {
+      return refuse("the stream declares " + str(counts->faces) + " triangles (" + str(corners) +
+                    " indices) but the indices accessor " + std::to_string(primitive.indices) + " has " +
+                    str(indices.count));
+    }
+    for (const std::string& semantic : attributes.Keys()) {
+      const auto found = primitive.attributes.find(semantic);
+      if (found == primitive.attributes.end() || found->second < 0 || size_t(found->second) >= model_.accessors.size())
+        continue;  // refused by name below
+      const std::uint64_t count = model_.accessors[size_t(found->second)].count;
+      // Sequential streams decode to exactly their points; edgebreaker's seams may add points to its vertices.
+      if (counts->edgebreaker ? count < counts->vertices : count != counts->vertices) {
+        return refuse("the stream declares " + str(counts->vertices) + " vertices but " + semantic + "'s accessor " +
+                      std::to_string(found->second) + " has " + str(count));
+      }
+    }
+    const std::uint64_t most = k_draco_elements_per_byte * size;
+    if (counts->faces > most || counts->vertices > most) {
+      return refuse("the stream declares " + str(counts->faces) + " triangles and " + str(counts->vertices) +
+                    " vertices in " + str(size) + " bytes, more than " + str(k_draco_elements_per_byte) + " per byte");
+    }
+    if (std::uint64_t(counts->faces) * k_draco_bytes_per_face > budget_) {
+      return refuse("decoding " + str(counts->faces) + " triangles needs more than the byte cap leaves");
+    }
+    return true;
+  }
+
   bool refuse(const std::string& why) {
     *error_ = where_ + ": " + why;
     return false;

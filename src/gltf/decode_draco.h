@@ -3,6 +3,9 @@
 // declare, to a new buffer with one bufferView per attribute, and the primitive is pointed at new
 // accessors over them (the file's accessors carry only count, type and bounds). Counts must agree with
 // the accessors: decoded vertices with every attribute's count, triangles x 3 with the indices' count.
+// The counts the stream's header declares are checked first (draco_header.h), before libdraco sizes
+// anything from them: against the accessors, at most 256 triangles and vertices per byte of stream, and
+// libdraco's working memory (64 bytes per triangle) within the byte cap.
 // validate_model.h then checks the result like any plain primitive. Errors name the primitive:
 // "meshes[0].primitives[0]: KHR_draco_mesh_compression: decoded 24 vertices but POSITION's accessor 1 has 20".
 // Internal to gltf/: includes tinygltf.

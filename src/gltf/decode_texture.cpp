@@ -6,7 +6,7 @@
 
 namespace qv {
 
-Expected<TextureImage> decode_texture(const std::uint8_t* bytes, std::size_t size, std::uint64_t max_pixels) {
+Expected<glm::ivec2> texture_size(const std::uint8_t* bytes, std::size_t size) {
   if (!bytes || size == 0) {
     return fail(ErrorKind::bad_input, "no image data");
   }
@@ -17,6 +17,13 @@ Expected<TextureImage> decode_texture(const std::uint8_t* bytes, std::size_t siz
   if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels)) {
     return fail(ErrorKind::bad_input, "not a PNG or JPEG image that decodes");
   }
+  return glm::ivec2(width, height);
+}
+
+Expected<TextureImage> decode_texture(const std::uint8_t* bytes, std::size_t size, std::uint64_t max_pixels) {
+  const Expected<glm::ivec2> declared = texture_size(bytes, size);
+  if (!declared) return fail(declared.error());
+  int width = declared->x, height = declared->y, channels = 0;
   const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
   if (width <= 0 || height <= 0 || pixels > max_pixels) {
     return fail(ErrorKind::bad_input, "the image is " + std::to_string(width) + " x " + std::to_string(height) +

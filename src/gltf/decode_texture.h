@@ -7,10 +7,15 @@
 #include <cstdint>
 #include <string>
 
+#include <glm/vec2.hpp>
+
 #include "error/error.h"
 #include "mesh/mesh_data.h"
 
 namespace qv {
+
+// The width and height the image's header declares, or an error ("not a PNG or JPEG image that decodes").
+Expected<glm::ivec2> texture_size(const std::uint8_t* bytes, std::size_t size);
 
 Expected<TextureImage> decode_texture(const std::uint8_t* bytes, std::size_t size, std::uint64_t max_pixels);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "gltf/decode_texture.h"
 #include "gltf/extension_value.h"
@@ -113,13 +114,14 @@ class MaterialReader {
     return ref;
   }
 
-  // MeshData's texture for a glTF texture, decoding it the first time; -1 (warned once) when it fails.
+  // MeshData's texture for a glTF texture, -1 (warned) when it cannot be had. Textures that share an
+  // image and its sampling share one MeshData texture; an image is decoded once, and a second sampling
+  // of it copies those pixels. Every MeshData texture counts against the model's pixel budget.
   int decoded(int index, const std::string& where) {
-    if (auto found = decoded_.find(index); found != decoded_.end()) return found->second;
-    int& slot = decoded_[index];
+    if (auto found = by_texture_.find(index); found != by_texture_.end()) return found->second;
+    int& slot = by_texture_[index];
     slot = -1;
     std::string why;
-    TextureImage image;
     if (size_t(index) >= model_.textures.size()) {
       why = "texture " + std::to_string(index) + " does not exist (" + str(model_.textures.size()) + " textures)";
     } else {
@@ -128,27 +130,78 @@ class MaterialReader {
         why = "textures[" + std::to_string(index) + "].source: image " + std::to_string(texture.source) +
               " does not exist (" + str(model_.images.size()) + " images)";
       } else {
-        const tinygltf::Image& source_image = model_.images[size_t(texture.source)];
-        const std::uint8_t* bytes = source_image.image.data();
-        size_t size = source_image.image.size();
-        if (source_image.bufferView >= 0) bytes = buffer_view_bytes(model_, source_image.bufferView, &size);
-        if (!bytes || size == 0) {
-          why = "images[" + std::to_string(texture.source) + "] could not be read";
-        } else if (Expected<TextureImage> decoded = decode_texture(bytes, size, options_.max_texture_pixels)) {
-          image = std::move(*decoded);
+        TextureImage sampling;
+        if (texture.sampler >= 0) sample(texture, index, &sampling);
+        const Sampled key{texture.source, sampling.wrap_s, sampling.wrap_t, sampling.mag_filter, sampling.min_filter};
+        if (auto same = by_sampled_image_.find(key); same != by_sampled_image_.end()) return slot = same->second;
+        Expected<TextureImage> image = pixels_of(texture.source, index);
+        if (!image) {
+          why = image.error().message;
         } else {
-          why = "images[" + std::to_string(texture.source) + "]: " + decoded.error().message;
+          image->wrap_s = sampling.wrap_s;
+          image->wrap_t = sampling.wrap_t;
+          image->mag_filter = sampling.mag_filter;
+          image->min_filter = sampling.min_filter;
+          slot = by_sampled_image_[key] = int(mesh_->textures.size());
+          mesh_->textures.push_back(std::move(*image));
+          return slot;
         }
-        if (why.empty() && texture.sampler >= 0) sample(texture, index, &image);
       }
     }
-    if (!why.empty()) {
-      warnings_->push_back(where + ": " + why + "; " + consequence(where));
-      return -1;
+    warnings_->push_back(where + ": " + why + "; " + consequence(where));
+    return -1;
+  }
+
+  // The pixels of image `source` for texture `index`: decoded the first time, copied from MeshData after;
+  // an error sentence (naming the image) when it does not decode or would pass the budget. A failure to
+  // decode is remembered; a refusal by the budget is not, so each texture it refuses is named.
+  Expected<TextureImage> pixels_of(int source, int index) {
+    const std::string name = "images[" + std::to_string(source) + "]";
+    if (auto failed = failures_.find(source); failed != failures_.end())
+      return fail(ErrorKind::bad_input, failed->second);
+    if (auto first = first_decode_.find(source); first != first_decode_.end()) {
+      const TextureImage& decoded = mesh_->textures[size_t(first->second)];
+      if (Expected<void> fits = charge(decoded.width, decoded.height, name, index); !fits) return fail(fits.error());
+      return decoded;
     }
-    slot = int(mesh_->textures.size());
-    mesh_->textures.push_back(std::move(image));
-    return slot;
+    const auto failed = [&](const Error& error) {
+      failures_[source] = name + ": " + error.message;
+      return fail(ErrorKind::bad_input, failures_[source]);
+    };
+    const tinygltf::Image& image = model_.images[size_t(source)];
+    const std::uint8_t* bytes = image.image.data();
+    size_t size = image.image.size();
+    if (image.bufferView >= 0) bytes = buffer_view_bytes(model_, image.bufferView, &size);
+    if (!bytes || size == 0) return failed(Error{ErrorKind::bad_input, "could not be read"});
+    // The budget from the header, before a pixel is decoded (an image over the per-texture cap is refused
+    // as that below).
+    const Expected<glm::ivec2> declared = texture_size(bytes, size);
+    if (!declared) return failed(declared.error());
+    const std::uint64_t pixels = std::uint64_t(declared->x) * std::uint64_t(declared->y);
+    if (pixels <= options_.max_texture_pixels) {
+      if (Expected<void> fits = charge(declared->x, declared->y, name, index); !fits) return fail(fits.error());
+    }
+    Expected<TextureImage> decoded = decode_texture(bytes, size, options_.max_texture_pixels);
+    if (!decoded) {
+      if (pixels <= options_.max_texture_pixels) pixels_used_ -= pixels;  // nothing is held
+      return failed(decoded.error());
+    }
+    first_decode_[source] = int(mesh_->textures.size());  // where the caller puts it next
+    return decoded;
+  }
+
+  // Takes width x height pixels from the model's budget, or says why not.
+  Expected<void> charge(int width, int height, const std::string& name, int index) {
+    const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+    const std::uint64_t budget = options_.max_model_texture_pixels;
+    if (pixels > budget || pixels_used_ > budget - pixels) {
+      return fail(ErrorKind::bad_input, "textures[" + std::to_string(index) + "] (" + name + ", " +
+                                            std::to_string(width) + " x " + std::to_string(height) +
+                                            " pixels) would pass the model's texture budget of " + str(budget) +
+                                            " pixels (" + str(pixels_used_) + " decoded already)");
+    }
+    pixels_used_ += pixels;
+    return {};
   }
 
   void sample(const tinygltf::Texture& texture, int index, TextureImage* image) {
@@ -171,7 +224,13 @@ class MaterialReader {
   const LoadOptions& options_;
   MeshData* mesh_;
   std::vector<std::string>* warnings_;
-  std::map<int, int> decoded_;  // glTF texture -> MeshData texture, or -1 when it failed
+  // An image as a texture samples it: MeshData textures are told apart by these.
+  using Sampled = std::tuple<int, int, int, int, int>;  // image, wrap s, wrap t, mag filter, min filter
+  std::map<int, int> by_texture_;                       // glTF texture -> MeshData texture, or -1 when it failed
+  std::map<Sampled, int> by_sampled_image_;             // -> MeshData texture
+  std::map<int, int> first_decode_;                     // glTF image -> its first MeshData texture
+  std::map<int, std::string> failures_;                 // glTF image -> why it does not decode
+  std::uint64_t pixels_used_ = 0;                       // by MeshData::textures, against the budget
 };
 
 }  // namespace

@@ -23,6 +23,10 @@ struct LoadOptions {
   std::uint64_t max_bytes = 2ull << 30;  // 2 GiB
   // Pixels of one decoded texture (RGBA8, so 4 bytes each).
   std::uint64_t max_texture_pixels = 8192ull * 8192ull;
+  // Pixels of all decoded textures of the model together (1 GiB of RGBA8: four 8192² textures). Each
+  // image is decoded once however many textures use it; a texture that would pass this is dropped with
+  // a warning naming it, checked from the image's header before any pixel is decoded.
+  std::uint64_t max_model_texture_pixels = 1ull << 28;
 
   NormalMode missing_normals = NormalMode::smooth;
   bool load_textures = true;

@@ -234,7 +234,7 @@ TEST(Compressed, DracoCountsThatDisagreeWithTheAccessorsAreRefused) {
             std::string::npos)
       << error_text(result);
   result = load_model(draco_box(temp_folder("draco_indices"), "\"count\": 36,", "\"count\": 30,"));
-  EXPECT_NE(error_text(result).find("decoded 12 triangles (36 indices) but the indices accessor 0 has 30"),
+  EXPECT_NE(error_text(result).find("the stream declares 12 triangles (36 indices) but the indices accessor 0 has 30"),
             std::string::npos)
       << error_text(result);
   result = load_model(draco_box(temp_folder("draco_id"), "\"POSITION\": 1\n", "\"POSITION\": 7\n"));

@@ -349,12 +349,12 @@ case("meshopt_huge_offset.glb", "error", "it must be a whole number from 0 to 21
      meshopt(byteOffset=2 ** 40))
 
 
-def draco(stream):
+def draco(stream, index_count=3):
     doc = base_doc(len(BIN) + len(pad4(stream, b"\0")))
     doc["extensionsUsed"] = doc["extensionsRequired"] = ["KHR_draco_mesh_compression"]
     doc["bufferViews"].append({"buffer": 0, "byteOffset": len(BIN), "byteLength": len(stream)})
     doc["accessors"] = [{"componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
-                        {"componentType": 5123, "count": 3, "type": "SCALAR"}]
+                        {"componentType": 5125, "count": index_count, "type": "SCALAR"}]
     doc["meshes"][0]["primitives"][0]["extensions"] = {
         "KHR_draco_mesh_compression": {"bufferView": 2, "attributes": {"POSITION": 0}}}
     return glb_bytes(doc, BIN + pad4(stream, b"\0"))
@@ -364,6 +364,36 @@ case("draco_garbage.glb", "error", "meshes[0].primitives[0]: KHR_draco_mesh_comp
      draco(b"DRACO\x02\x02\x01" + bytes(range(7, 90))))
 case("draco_not_draco.glb", "error", "meshes[0].primitives[0]: KHR_draco_mesh_compression: the stream does not decode",
      draco(b"hello, not draco"))
+
+
+def varint(value):
+    out = b""
+    while True:
+        out += bytes([(value & 0x7F) | (0x80 if value > 0x7F else 0)])
+        value >>= 7
+        if not value:
+            return out
+
+
+def draco_header(method, faces, vertices):
+    """A Draco 2.2 mesh header declaring these counts (libdraco sizes its tables from them), then junk."""
+    head = b"DRACO\x02\x02\x01" + bytes([method]) + b"\0\0"
+    if method == 0:  # sequential: faces, points
+        return head + varint(faces) + varint(vertices) + bytes(64)
+    # edgebreaker: traversal, vertices, faces, attribute data, symbols, split symbols
+    return head + b"\0" + varint(vertices) + varint(faces) + b"\0" + varint(faces) + b"\0" + bytes(64)
+
+
+case("draco_header_faces.glb", "error",
+     "KHR_draco_mesh_compression: the stream declares 100000000 triangles (300000000 indices) but the indices "
+     "accessor 1 has 3", draco(draco_header(1, 10 ** 8, 3)))
+case("draco_header_points.glb", "error",
+     "KHR_draco_mesh_compression: the stream declares 1000 vertices but POSITION's accessor 0 has 3",
+     draco(draco_header(0, 1, 1000)))
+case("draco_header_bomb.glb", "error", "the stream declares 1000000 triangles and 3 vertices in 85 bytes, "
+     "more than 256 per byte", draco(draco_header(1, 10 ** 6, 3), index_count=3 * 10 ** 6))
+case("draco_header_metadata.glb", "error", "the stream does not decode (the Draco metadata does not parse)",
+     draco(b"DRACO\x02\x02\x01\x01\x00\x80" + varint(1) + varint(0) + varint(300)))
 case("texture_transform_overflow.glb", "warning",
      "baseColorTexture.extensions.KHR_texture_transform is not finite numbers; drawn untextured",
      glb_bytes(dict(json.loads(textured(png(1, 1))[20:20 + struct.unpack("<I", textured(png(1, 1))[12:16])[0]]),
