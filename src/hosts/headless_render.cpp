@@ -51,6 +51,9 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   std::future<Expected<LoadedModel>> loading =
       std::async(std::launch::async, [&model_path] { return load_model(model_path); });
 
+  // The panels measure their contents in one frame and are placed by it in the next: the picture with
+  // them is the last of a few frames.
+  const int frames = options.ui ? 4 : 1;
   std::optional<EventScript> script;
   std::optional<Error> script_error;
   glm::ivec2 size = options.size;
@@ -65,6 +68,9 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
           if (e.kind == ScriptEvent::Kind::input && e.input.type == InputEvent::Type::resize)
             size = {e.input.width, e.input.height};
         }
+      // Refused before it runs when its picks and the picture would draw too much.
+      if (Expected<void> work = check_replay_work(*script, size, frames); !work)
+        script_error = Error{ErrorKind::bad_input, options.script_path + ": " + work.error().message};
     } else {
       script_error = parsed.error();
     }
@@ -145,9 +151,7 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
     register_panel_settings_handler(&viewer->panel_state(), &viewer->settings().axis_demo);
     ImGui::LoadIniSettingsFromMemory(panels_ini.data(), panels_ini.size());
   }
-  // The panels measure their contents in one frame and are placed by it in the next: draw a few frames
-  // and keep the last, so the picture is the settled layout.
-  const int frames = options.ui ? 4 : 1;
+  // Draw `frames` frames and keep the last, so the picture with the panels is their settled layout.
   std::vector<InputEvent> panel_requests;  // none without input; ignored like a window that gets none
   for (int i = 0; i < frames; ++i) {
     if (options.ui) {

@@ -18,8 +18,6 @@
 namespace qv {
 namespace {
 
-constexpr double kDoubleClickS = 0.3;
-constexpr float kDoubleClickPx = 4.0f;  // the second press must land this close to the first
 // Towards the light, in camera space: upper left, in front.
 const glm::vec3 kLightFromCamera = glm::normalize(glm::vec3(-0.45f, 0.65f, 0.6f));
 
@@ -150,11 +148,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
           pick_at(px, settings_.axis_demo.pick_point ? PickTarget::axis_pivot : PickTarget::basis_point);
           break;
         }
-        bool double_click = last_press_s_ >= 0.0 && e.time_s - last_press_s_ < kDoubleClickS &&
-                            glm::length(px - last_press_px_) < kDoubleClickPx;
-        last_press_s_ = double_click ? -1.0 : e.time_s;  // a third click starts a new pair
-        last_press_px_ = px;
-        if (double_click) {
+        if (double_click_.press(e.time_s, px)) {
           pick_at(px, PickTarget::rotation_centre);
           break;
         }

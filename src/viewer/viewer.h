@@ -27,6 +27,7 @@
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
 #include "viewer/camera.h"
+#include "viewer/double_click.h"
 #include "viewer/frame_quality.h"
 #include "viewer/key_bindings.h"
 #include "viewer/lod_builder.h"
@@ -270,8 +271,7 @@ class Viewer {
   bool pick_pending_ = false;
   PickTarget pick_target_ = PickTarget::rotation_centre;
   glm::vec2 pick_px_{0.0f};
-  double last_press_s_ = -1.0;
-  glm::vec2 last_press_px_{0.0f};
+  DoubleClick double_click_;
 
   std::string model_path_;
   Bounds bounds_;

@@ -288,5 +288,48 @@ TEST(TrackballStateJson, WritesAFileOrSaysWhyNot) {
       << error;
 }
 
+// --- The work a replay may do ---
+
+// A left press line at t, x, y.
+std::string press_line(double t, int x, int y) {
+  return "{\"t\":" + std::to_string(t) + ",\"event\":\"press\",\"x\":" + std::to_string(x) +
+         ",\"y\":" + std::to_string(y) + "}\n{\"t\":" + std::to_string(t) +
+         ",\"event\":\"release\",\"x\":" + std::to_string(x) + ",\"y\":" + std::to_string(y) + "}\n";
+}
+
+TEST(ReplayWork, PicksAreCountedByTheDoubleClickRule) {
+  // Hand-worked: a pair within 0.3 s and 4 units is one pick; a third press opens a new pair; 0.3 s apart,
+  // 4 units apart or a right press is none.
+  EXPECT_EQ(count_picks(parse(press_line(0, 10, 10) + press_line(0.2, 12, 12))), 1u);
+  EXPECT_EQ(count_picks(parse(press_line(0, 10, 10) + press_line(0.1, 10, 10) + press_line(0.2, 10, 10))), 1u);
+  EXPECT_EQ(count_picks(parse(press_line(0, 10, 10) + press_line(0.1, 10, 10) + press_line(0.2, 10, 10) +
+                              press_line(0.25, 10, 10))),
+            2u);
+  EXPECT_EQ(count_picks(parse(press_line(0, 10, 10) + press_line(0.3, 10, 10))), 0u);
+  EXPECT_EQ(count_picks(parse(press_line(0, 10, 10) + press_line(0.1, 14, 10))), 0u);
+  EXPECT_EQ(count_picks(parse("{\"t\":0,\"event\":\"press\",\"x\":1,\"y\":1,\"button\":\"right\"}\n"
+                              "{\"t\":0,\"event\":\"release\",\"x\":1,\"y\":1,\"button\":\"right\"}\n" +
+                              press_line(0.1, 1, 1))),
+            0u);
+}
+
+TEST(ReplayWork, TwentyDoubleClicksAtTheLargestPictureAreRefusedAndOneFits) {
+  std::string script;
+  for (int i = 0; i < 20; ++i) script += press_line(i, 400, 300) + press_line(i + 0.1, 400, 300);
+  const EventScript clicks = parse(script);
+  ASSERT_EQ(count_picks(clicks), 20u);
+  const Expected<void> refused = check_replay_work(clicks, {8192, 8192}, 1);
+  ASSERT_FALSE(refused.has_value());
+  // 21 frames of 8192 x 8192 = 21 * 67108864.
+  EXPECT_NE(refused.error().message.find("the script's 20 double-clicks and the picture draw 21 frames of 8192x8192, "
+                                         "1409286144 pixels in all, over the 268435456"),
+            std::string::npos)
+      << refused.error().message;
+  EXPECT_TRUE(check_replay_work(clicks, {800, 600}, 4).has_value());  // 24 frames of 480000 pixels
+  // The picture alone always fits: four frames (with the panels) of the largest, 2^26 pixels.
+  EXPECT_TRUE(check_replay_work(parse(press_line(0, 1, 1)), {8192, 8192}, 4).has_value());
+  EXPECT_FALSE(check_replay_work(parse(press_line(0, 1, 1) + press_line(0.1, 1, 1)), {8192, 8192}, 4).has_value());
+}
+
 }  // namespace
 }  // namespace qv
