@@ -14,7 +14,9 @@ namespace qv {
 class OsmesaContext {
  public:
   // A current context with an RGBA8 colour buffer and a 24-bit depth buffer of width x height pixels, and
-  // the GL functions loaded; or an error (no_display: no libOSMesa, no 3.3 core; bad_input: 0x0 size).
+  // the GL functions loaded; or an error (no_display: no libOSMesa, no 3.3 core; bad_input: 0x0 size, or
+  // "out of memory": the address space the picture needs, about 16 bytes a pixel, asked for first, cannot
+  // be had, or libOSMesa cannot be mapped).
   static Expected<std::unique_ptr<OsmesaContext>> create(int width, int height);
   ~OsmesaContext();
   OsmesaContext(const OsmesaContext&) = delete;
