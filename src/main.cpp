@@ -24,7 +24,7 @@ namespace {
 int run_window(int argc, char** argv) {
   const qv::Expected<qv::WindowCommand> command = qv::parse_window_options({argv + 1, argv + argc});
   if (!command) {
-    std::cerr << "quatview: " << command.error().message << "\n(see quatview --help)\n";
+    std::cerr << "quatview: " << qv::printable(command.error().message, 1024) << "\n(see quatview --help)\n";
     return qv::finish_standard_output(2, "quatview");
   }
   if (command->help) {
@@ -43,7 +43,7 @@ int run_window(int argc, char** argv) {
     return 2;
   }
   if (const qv::Expected<void> outputs = qv::check_window_outputs(options, model); !outputs) {
-    std::cerr << "quatview: " << outputs.error().message << "\n";
+    std::cerr << "quatview: " << qv::printable(outputs.error().message, 1024) << "\n";
     return qv::exit_code_of(outputs.error().kind);
   }
 
@@ -51,7 +51,8 @@ int run_window(int argc, char** argv) {
   qv::Expected<std::unique_ptr<qv::GlfwWindow>> opened =
       qv::GlfwWindow::create(options.size.x, options.size.y, "quatview");
   if (!opened) {
-    std::cerr << "quatview: " << opened.error().message << "\nquatview: without a display, draw a picture with "
+    std::cerr << "quatview: " << qv::printable(opened.error().message, 1024)
+              << "\nquatview: without a display, draw a picture with "
               << "`quatview render MODEL -o out.png`\n";
     return qv::exit_code_of(opened.error().kind);
   }
@@ -61,14 +62,14 @@ int run_window(int argc, char** argv) {
   qv::ImGuiLayer ui;
   const float ui_scale = options.content_scale > 0.0f ? options.content_scale : window->ui_scale();
   if (const qv::Expected<void> ready = ui.init(window.get(), "imgui.ini", ui_scale); !ready) {
-    std::cerr << "quatview: " << ready.error().message << "\n";
+    std::cerr << "quatview: " << qv::printable(ready.error().message, 1024) << "\n";
     return qv::exit_code_of(ready.error().kind);
   }
 
   // 3. Viewer
   qv::Viewer viewer;
   if (const qv::Expected<void> ready = viewer.init_gl(); !ready) {
-    std::cerr << "quatview: " << ready.error().message << "\n";
+    std::cerr << "quatview: " << qv::printable(ready.error().message, 1024) << "\n";
     return qv::exit_code_of(ready.error().kind);
   }
   viewer.settings().content_scale = ui_scale >= 1.5f ? 2.0f : 1.0f;
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "quatview: out of memory\n";
   } catch (const std::exception& e) {
-    std::cerr << "quatview: internal error: " << e.what() << "\n";
+    std::cerr << "quatview: internal error: " << qv::printable(e.what(), 1024) << "\n";
   }
   return 2;
 }

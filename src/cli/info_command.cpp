@@ -32,10 +32,12 @@ std::string vec3_text(const glm::vec3& v) {
   return text;
 }
 
+// Every string in the text report came from the file or the command line: escaped, so an ESC or a CR in
+// a generator, a camera's name or an extension's cannot rewrite the terminal or fake a line.
 std::string list_text(const std::vector<std::string>& names) {
   if (names.empty()) return "none";
   std::string text;
-  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + printable(name);
   return text;
 }
 
@@ -136,7 +138,8 @@ void print_json(const std::string& path, const LoadedModel& result, const LodSet
 void print_text(const std::string& path, const LoadedModel& result, const LodSet& lod, std::ostream& out) {
   const ModelSummary& s = result.summary;
   const Bounds& bounds = result.mesh.bounds;
-  out << "model:        " << path << " (" << s.container << (s.generator.empty() ? "" : ", " + s.generator) << ")\n";
+  out << "model:        " << printable(path, k_printable_path_bytes) << " (" << s.container
+      << (s.generator.empty() ? "" : ", " + printable(s.generator)) << ")\n";
   out << "scenes:       " << s.scene_count;
   if (s.drawn_scene >= 0) out << " (drawing scene " << s.drawn_scene << ")";
   out << "\n";
@@ -154,7 +157,7 @@ void print_text(const std::string& path, const LoadedModel& result, const LodSet
   out << "textures:     " << s.texture_count << " (" << s.decoded_texture_count << " decoded)\n";
   out << "cameras:      " << s.cameras.size() << "\n";
   for (const CameraSummary& camera : s.cameras) {
-    out << "  " << (camera.name.empty() ? "(unnamed)" : camera.name) << ": " << camera.type;
+    out << "  " << (camera.name.empty() ? "(unnamed)" : printable(camera.name)) << ": " << printable(camera.type);
     if (camera.type == "perspective") out << ", yfov " << camera.yfov_deg << " deg";
     out << ", znear " << camera.znear << ", zfar " << camera.zfar;
     if (camera.placed) {
@@ -166,12 +169,12 @@ void print_text(const std::string& path, const LoadedModel& result, const LodSet
   }
   out << "extensions used:     " << (s.extensions_used.empty() ? "none" : "") << "\n";
   for (const std::string& name : s.extensions_used) {
-    out << "  " << name << ": " << (extension_is_supported(name) ? "read" : "ignored")
+    out << "  " << printable(name) << ": " << (extension_is_supported(name) ? "read" : "ignored")
         << (is_required(s, name) ? ", required" : "") << "\n";
   }
   out << "extensions required: " << list_text(s.extensions_required) << "\n";
   out << "warnings:     " << result.warnings.size() << "\n";
-  for (const std::string& warning : result.warnings) out << "  " << warning << "\n";
+  for (const std::string& warning : result.warnings) out << "  " << printable(warning, 1024) << "\n";
 }
 
 }  // namespace

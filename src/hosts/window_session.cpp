@@ -14,6 +14,7 @@
 #include "render/gl_errors.h"
 #include "render/read_pixels.h"
 #include "scripts/state_json.h"
+#include "text/printable.h"
 #include "ui/panel_settings_ini.h"
 #include "viewer/viewer_panels.h"
 
@@ -137,7 +138,8 @@ void WindowSession::after_frame() {
 
 void WindowSession::end_frame() {
   // With GL checks on (Debug builds, QUATVIEW_GL_CHECKS=1) the window says what went wrong, once per error.
-  for (const std::string& gl_error : take_gl_errors()) std::cerr << "quatview: OpenGL error: " << gl_error << "\n";
+  for (const std::string& gl_error : take_gl_errors())
+    std::cerr << "quatview: OpenGL error: " << printable(gl_error, 1024) << "\n";
   // The readout: this frame's work, from its first event to the swap (shown next frame; idle waits
   // excluded). The event's time is its callback's, so the time it waited for this frame counts too.
   const double end_s = window_.time_s();
@@ -219,7 +221,7 @@ int WindowSession::finish(std::ostream& err) {
     if (Expected<void> written =
             write_file_atomically(options_.record_path, format_event_script(script), "the recording");
         !written) {
-      err << "quatview: " << written.error().message << "\n";
+      err << "quatview: " << printable(written.error().message, 1024) << "\n";
       code = exit_code_of(written.error().kind);
     }
   }
@@ -229,7 +231,7 @@ int WindowSession::finish(std::ostream& err) {
     if (const Expected<void> written =
             write_trackball_state_file(options_.state_out_path, viewer_.trackball(), now, &layout, &frames);
         !written) {
-      err << "quatview: " << written.error().message << "\n";
+      err << "quatview: " << printable(written.error().message, 1024) << "\n";
       code = exit_code_of(written.error().kind);
     }
   }

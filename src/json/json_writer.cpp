@@ -10,7 +10,17 @@ std::string json_quote(std::string_view text) {
   std::string out;
   out.reserve(text.size() + 2);
   out += '"';
-  for (unsigned char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    // DEL and the C1 controls (U+0080-U+009F, C2 80-C2 9F in UTF-8) are legal in JSON strings but act on a
+    // terminal like ESC does: escaped too, which reads back the same.
+    if (c == 0x7F || (c == 0xC2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) < 0xA0 &&
+                      static_cast<unsigned char>(text[i + 1]) >= 0x80)) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c == 0x7F ? 0x7F : static_cast<unsigned char>(text[++i]));
+      out += buf;
+      continue;
+    }
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;

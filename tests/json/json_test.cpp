@@ -70,6 +70,18 @@ TEST(JsonValue, ARepeatedKeyIsNamedByItsPath) {
   }
 }
 
+TEST(JsonWriter, DelAndC1ControlsAreEscapedAndReadBackTheSame) {
+  // ESC, DEL and U+009B (CSI, C2 9B in UTF-8) act on a terminal; U+00A0 (C2 A0) is text.
+  const std::string text =
+      "a\x1b[2J\x7f\xc2\x9b"
+      "31m\xc2\xa0z";
+  const std::string quoted = json_quote(text);
+  EXPECT_EQ(quoted, "\"a\\u001b[2J\\u007f\\u009b31m\xc2\xa0z\"");
+  const Expected<JsonValue> back = parse_json(quoted);
+  ASSERT_TRUE(back.has_value()) << back.error().message;
+  EXPECT_EQ(back->string, text);
+}
+
 TEST(JsonWriter, DoublesAndFloatsRoundTripExactly) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1e6, 1e6);
