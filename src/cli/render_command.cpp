@@ -54,11 +54,12 @@ std::string usage() {
          options_help(render_arguments()) +
          "\n"
          "The picture is at most 16384 pixels per side and 2^26 pixels in all (also for a script's size line).\n"
+         "A script's double-clicks (each draws a frame) and the picture draw at most 2^28 pixels in all.\n"
          "Outputs are written atomically and must not be the model, the script or each other.\n"
          "\n"
          "exit status: 0 written, 1 no OpenGL (OSMesa missing), 2 bad arguments or input (a model that fails\n"
-         "to load, a malformed script), 3 an output (the PNG, STATE.json or standard output) could not be\n"
-         "written\n";
+         "to load, a malformed script, a script past its budget, out of memory for the picture), 3 an output\n"
+         "(the PNG, STATE.json or standard output) could not be written\n";
 }
 
 struct RenderArgs {
@@ -198,7 +199,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
     err << "quatview render: warning: " << printable(warning, 1024) << "\n";
   if (Expected<void> written = write_png(a.output, picture->image); !written)
     return output_error(err, written.error().message);
-  out << a.output << "\n";
+  out << printable(a.output, k_printable_path_bytes) << "\n";
   return 0;
 }
 

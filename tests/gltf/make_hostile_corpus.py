@@ -94,6 +94,25 @@ def png(width, height, rgba_rows=None, lie=None):
             chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
 
 
+def png_solid(width, height):
+    """A one-colour RGBA PNG of any size, compressed row by row (an 8192² one is about 260 KB)."""
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+    row = b"\0" + b"\x80\x80\xff\xff" * width
+    packer = zlib.compressobj(9)
+    idat = b"".join(packer.compress(row) for _ in range(height)) + packer.flush()
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
+            chunk(b"IDAT", idat) + chunk(b"IEND", b""))
+
+
+def shared_image(count, image_bytes):
+    """A .glb of `count` textures and materials that all use one image from the BIN chunk."""
+    doc = json.loads(textured(image_bytes)[20:20 + struct.unpack("<I", textured(image_bytes)[12:16])[0]])
+    doc["textures"] = [{"source": 0} for _ in range(count)]
+    doc["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": i}}} for i in range(count)]
+    return glb_bytes(doc, BIN + image_bytes)
+
+
 def textured(image_bytes=None, image_uri=None, texture_index=0):
     """A .glb whose material samples one image, from the BIN chunk or a URI."""
     doc = base_doc()
@@ -313,6 +332,8 @@ case("texture_missing.glb", "warning", "images[0].uri 'missing.png': file not fo
      textured(image_uri="missing.png"))
 case("texture_bad_index.glb", "warning", "baseColorTexture: texture 7 does not exist (1 textures); drawn untextured",
      textured(image_bytes=png(2, 2), texture_index=7))
+# 40 textures of one 8192² image: one decode (256 MiB), not forty (10 GiB).
+case("texture_shared_8192.glb", "warning", "", shared_image(40, png_solid(8192, 8192)))
 case("image_data_uri_empty.gltf", "error", "images[0].uri: the data URI holds no base64 data",
      mutate(lambda d: d.update(images=[{"uri": "data:image/png;base64,"}])))
 case("lines_too_short.gltf", "warning", "meshes[0].primitives[1]: line strip with too few vertices (1); skipped",

@@ -34,15 +34,16 @@ Expected<LoadedModel> load_textures(const std::string& name, int count, int imag
   for (int i = 0; i < count; ++i) {
     textures += std::string(i ? "," : "") + "{\"source\":" + std::to_string(source(i)) +
                 (sampler(i) >= 0 ? ",\"sampler\":" + std::to_string(sampler(i)) : "") + "}";
-    materials += std::string(i ? "," : "") + "{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":" +
-                 std::to_string(i) + "}}}";
+    materials += std::string(i ? "," : "") +
+                 "{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":" + std::to_string(i) + "}}}";
   }
   const std::string path = temp_folder(name) + "/model.gltf";
-  b.write(path, "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{"
-                "\"attributes\":{\"POSITION\":" +
-                    std::to_string(pos) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
-                    "},\"material\":0}]}],\"samplers\":[{\"wrapS\":10497},{\"wrapS\":33071}],\"images\":[" +
-                    image_list + "],\"textures\":[" + textures + "],\"materials\":[" + materials + "]");
+  b.write(path,
+          "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{"
+          "\"attributes\":{\"POSITION\":" +
+              std::to_string(pos) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
+              "},\"material\":0}]}],\"samplers\":[{\"wrapS\":10497},{\"wrapS\":33071}],\"images\":[" + image_list +
+              "],\"textures\":[" + textures + "],\"materials\":[" + materials + "]");
   return load_model(path, options);
 }
 
@@ -53,8 +54,8 @@ int count_containing(const std::vector<std::string>& warnings, const std::string
 }
 
 TEST(TextureBudget, TexturesSharingAnImageAndItsSamplingShareOneDecode) {
-  const Expected<LoadedModel> r =
-      load_textures("shared", 40, 1, [](int) { return 0; }, [](int) { return -1; });
+  const Expected<LoadedModel> r = load_textures(
+      "shared", 40, 1, [](int) { return 0; }, [](int) { return -1; });
   ASSERT_TRUE(r.has_value()) << r.error().message;
   ASSERT_EQ(r->mesh.textures.size(), 1u);
   ASSERT_EQ(r->mesh.materials.size(), 40u);
@@ -63,8 +64,8 @@ TEST(TextureBudget, TexturesSharingAnImageAndItsSamplingShareOneDecode) {
 }
 
 TEST(TextureBudget, ASecondSamplingOfAnImageIsItsOwnTextureWithTheSamePixels) {
-  const Expected<LoadedModel> r =
-      load_textures("sampled", 40, 1, [](int) { return 0; }, [](int i) { return i % 2; });
+  const Expected<LoadedModel> r = load_textures(
+      "sampled", 40, 1, [](int) { return 0; }, [](int i) { return i % 2; });
   ASSERT_TRUE(r.has_value()) << r.error().message;
   ASSERT_EQ(r->mesh.textures.size(), 2u);
   EXPECT_EQ(r->mesh.textures[0].wrap_s, 10497);  // REPEAT
@@ -76,15 +77,16 @@ TEST(TextureBudget, ASecondSamplingOfAnImageIsItsOwnTextureWithTheSamePixels) {
 TEST(TextureBudget, TexturesPastTheModelsBudgetAreNamedAndDrawnUntextured) {
   LoadOptions options;
   options.max_model_texture_pixels = 3;  // three of the 1x1 images
-  const Expected<LoadedModel> r =
-      load_textures("budget", 5, 5, [](int i) { return i; }, [](int) { return -1; }, options);
+  const Expected<LoadedModel> r = load_textures(
+      "budget", 5, 5, [](int i) { return i; }, [](int) { return -1; }, options);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_EQ(r->mesh.textures.size(), 3u);
   EXPECT_EQ(r->summary.decoded_texture_count, 3);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(r->mesh.materials[size_t(i)].base_color_texture, i < 3 ? i : -1) << i;
-  EXPECT_EQ(count_containing(r->warnings, "materials[3].pbrMetallicRoughness.baseColorTexture: textures[3] "
-                                          "(images[3], 1 x 1 pixels) would pass the model's texture budget of 3 "
-                                          "pixels (3 decoded already); drawn untextured"),
+  EXPECT_EQ(count_containing(r->warnings,
+                             "materials[3].pbrMetallicRoughness.baseColorTexture: textures[3] "
+                             "(images[3], 1 x 1 pixels) would pass the model's texture budget of 3 "
+                             "pixels (3 decoded already); drawn untextured"),
             1);
   EXPECT_EQ(count_containing(r->warnings, "textures[4] (images[4], 1 x 1 pixels) would pass"), 1);
   EXPECT_EQ(r->warnings.size(), 2u);
@@ -93,8 +95,8 @@ TEST(TextureBudget, TexturesPastTheModelsBudgetAreNamedAndDrawnUntextured) {
 TEST(TextureBudget, EachSamplingOfAnImageCountsAgainstTheBudget) {
   LoadOptions options;
   options.max_model_texture_pixels = 1;
-  const Expected<LoadedModel> r =
-      load_textures("copies", 4, 1, [](int) { return 0; }, [](int i) { return i % 2; }, options);
+  const Expected<LoadedModel> r = load_textures(
+      "copies", 4, 1, [](int) { return 0; }, [](int i) { return i % 2; }, options);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_EQ(r->mesh.textures.size(), 1u);
   // Textures 1 and 3 sample with the other sampler: both named, the image was decoded once.

@@ -25,3 +25,17 @@ add_executable(model_folder_race_tests model_folder_race_test.cpp)
 target_include_directories(model_folder_race_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/image)
 target_link_libraries(model_folder_race_tests PRIVATE gltf Threads::Threads GTest::gtest_main)
 gtest_discover_tests(model_folder_race_tests PROPERTIES LABELS "gltf;hostile")
+
+# Budgets per model and per command, and text from outside escaped on every stream: the binary again, on
+# the generated hostile glTF corpus and on files written at test time.
+add_executable(budget_cli_tests budget_cli_test.cpp run_process.cpp)
+target_include_directories(budget_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/image)
+target_link_libraries(budget_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(budget_cli_tests PRIVATE
+  QUATVIEW_BINARY="$<TARGET_FILE:quatview>"
+  QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb"
+  HOSTILE_CORPUS_DIR="${PROJECT_BINARY_DIR}/tests/gltf/hostile_corpus"
+  QUATVIEW_SANITIZED=$<BOOL:${QUATVIEW_SANITIZE}>)
+add_dependencies(budget_cli_tests quatview gltf_hostile_corpus)
+gtest_discover_tests(budget_cli_tests PROPERTIES LABELS "cli;hostile" ENVIRONMENT "${hostile_environment}"
+                     DISCOVERY_TIMEOUT 60)
