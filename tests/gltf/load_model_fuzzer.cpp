@@ -16,6 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.max_vertices = 1u << 20;
   options.max_indices = 3u << 20;
   options.max_texture_pixels = 1u << 20;
+  options.max_model_texture_pixels = 4u << 20;
   const qv::Expected<qv::LoadedModel> result = qv::load_model_from_memory(data, size, "fuzz", options);
   if (!result.has_value()) {
     if (result.error().message.rfind("fuzz: ", 0) != 0 || result.error().message.find('\n') != std::string::npos) {
