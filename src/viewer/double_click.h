@@ -16,7 +16,8 @@ class DoubleClick {
 
   // A left press at t_s, px: true when it completes a double-click.
   bool press(double t_s, glm::vec2 px) {
-    const bool second = last_s_ >= 0.0 && t_s - last_s_ < k_max_interval_s && glm::length(px - last_px_) < k_max_distance;
+    const bool second =
+        last_s_ >= 0.0 && t_s - last_s_ < k_max_interval_s && glm::length(px - last_px_) < k_max_distance;
     last_s_ = second ? -1.0 : t_s;
     last_px_ = px;
     return second;

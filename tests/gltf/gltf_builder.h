@@ -82,6 +82,23 @@ class GltfBuilder {
   std::vector<std::string> accessors_;
 };
 
+// A 1x1 opaque white PNG as a data URI.
+inline const char* const k_white_png_uri =
+    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8/5+hHgAHggJ/"
+    "PchI7wAAAABJRU5ErkJggg==";
+
+// A triangle with TEXCOORD_0 drawn with material 0, written to `path`; `members` completes the document
+// ("\"images\":[...],\"textures\":[...],\"materials\":[...]").
+inline void write_textured_triangle(const std::string& path, const std::string& members) {
+  GltfBuilder b;
+  const int pos = b.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, 5126, "VEC3", 3);
+  const int uv = b.accessor(std::vector<float>{0, 0, 1, 0, 0, 1}, 5126, "VEC2", 3);
+  b.write(path,
+          "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{"
+          "\"attributes\":{\"POSITION\":" +
+              std::to_string(pos) + ",\"TEXCOORD_0\":" + std::to_string(uv) + "},\"material\":0}]}]," + members);
+}
+
 // A fresh empty folder under the system temp folder.
 inline std::string temp_folder(const std::string& name) {
   const std::string path = std::string(::testing::TempDir()) + "quatview_gltf_" + name;

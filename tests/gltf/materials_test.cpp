@@ -17,27 +17,13 @@ namespace {
 
 std::string error_text(const Expected<LoadedModel>& result) { return result ? "loaded" : result.error().message; }
 
-using test::GltfBuilder;
 using test::temp_folder;
 
 // A triangle drawn with material 0 of `materials` (JSON), with a 1x1 PNG as texture 0.
 Expected<LoadedModel> load_with_materials(const std::string& name, const std::string& materials) {
-  GltfBuilder b;
-  const int pos = b.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, 5126, "VEC3", 3);
-  const int uv = b.accessor(std::vector<float>{0, 0, 1, 0, 0, 1}, 5126, "VEC2", 3);
-  // A 1x1 opaque white PNG.
-  const std::string png =
-      "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8/5+hHgAHggJ/"
-      "PchI7wAAAABJRU5ErkJggg==";
   const std::string path = temp_folder(name) + "/model.gltf";
-  b.write(path,
-          "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{"
-          "\"attributes\":{\"POSITION\":" +
-              std::to_string(pos) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
-              "},\"material\":0}]}],\"images\":[{\"uri\":\"" + png +
-              "\"}],\"textures\":[{\"source\":0}],"
-              "\"materials\":" +
-              materials);
+  test::write_textured_triangle(path, std::string("\"images\":[{\"uri\":\"") + test::k_white_png_uri +
+                                          "\"}],\"textures\":[{\"source\":0}],\"materials\":" + materials);
   return load_model(path);
 }
 

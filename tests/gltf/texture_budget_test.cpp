@@ -13,24 +13,16 @@
 namespace qv {
 namespace {
 
-using test::GltfBuilder;
 using test::temp_folder;
-
-// A 1x1 opaque white PNG.
-const char* const k_png =
-    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8/5+hHgAHggJ/"
-    "PchI7wAAAABJRU5ErkJggg==";
 
 // A textured triangle and `count` materials, material i with texture i as its base colour; texture i
 // samples image source(i) with sampler sampler(i) (-1: none). Each image is the 1x1 PNG.
 template <typename Source, typename Sampler>
 Expected<LoadedModel> load_textures(const std::string& name, int count, int images, Source source, Sampler sampler,
                                     const LoadOptions& options = {}) {
-  GltfBuilder b;
-  const int pos = b.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, 5126, "VEC3", 3);
-  const int uv = b.accessor(std::vector<float>{0, 0, 1, 0, 0, 1}, 5126, "VEC2", 3);
   std::string image_list, textures, materials;
-  for (int i = 0; i < images; ++i) image_list += std::string(i ? "," : "") + "{\"uri\":\"" + k_png + "\"}";
+  for (int i = 0; i < images; ++i)
+    image_list += std::string(i ? "," : "") + "{\"uri\":\"" + test::k_white_png_uri + "\"}";
   for (int i = 0; i < count; ++i) {
     textures += std::string(i ? "," : "") + "{\"source\":" + std::to_string(source(i)) +
                 (sampler(i) >= 0 ? ",\"sampler\":" + std::to_string(sampler(i)) : "") + "}";
@@ -38,12 +30,8 @@ Expected<LoadedModel> load_textures(const std::string& name, int count, int imag
                  "{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":" + std::to_string(i) + "}}}";
   }
   const std::string path = temp_folder(name) + "/model.gltf";
-  b.write(path,
-          "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{"
-          "\"attributes\":{\"POSITION\":" +
-              std::to_string(pos) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
-              "},\"material\":0}]}],\"samplers\":[{\"wrapS\":10497},{\"wrapS\":33071}],\"images\":[" + image_list +
-              "],\"textures\":[" + textures + "],\"materials\":[" + materials + "]");
+  test::write_textured_triangle(path, "\"samplers\":[{\"wrapS\":10497},{\"wrapS\":33071}],\"images\":[" + image_list +
+                                          "],\"textures\":[" + textures + "],\"materials\":[" + materials + "]");
   return load_model(path, options);
 }
 

@@ -85,8 +85,8 @@ TEST(Budgets, APictureWhoseMemoryCannotBeHadIsOutOfMemoryNeverACrash) {
   const std::string png = folder.file("big.png");
   // 1 GB: before, SIGSEGV inside OSMesa (exit 139); 200 MB: before, "needs Mesa's OSMesa".
   for (const char* limit : {"1000000", "200000"}) {
-    const ProcessRun r =
-        quatview("render " + q(k_model) + " -o " + q(png) + " --size 8192x8192", std::string("ulimit -v ") + limit + "; ");
+    const ProcessRun r = quatview("render " + q(k_model) + " -o " + q(png) + " --size 8192x8192",
+                                  std::string("ulimit -v ") + limit + "; ");
     EXPECT_EQ(r.exit_code, 2) << limit << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, "out of memory")) << limit << "\n" << r.output;
     EXPECT_FALSE(contains(r.output, "needs Mesa's OSMesa")) << limit << "\n" << r.output;
@@ -116,7 +116,9 @@ TEST(OutsideText, NoOutputHoldsAControlByteButTheNewline) {
   const std::string gltf =
       R"({"asset":{"version":"2.0","generator":")" + evil + R"("},"extensionsUsed":["EXT_)" + evil +
       R"("],"scene":0,"scenes":[{"nodes":[0,1]}],"nodes":[{"mesh":0},{"camera":0}],)"
-      R"("cameras":[{"name":")" + evil + R"(","type":"perspective","perspective":{"yfov":0.5,"znear":0.1}}],)"
+      R"("cameras":[{"name":")" +
+      evil +
+      R"(","type":"perspective","perspective":{"yfov":0.5,"znear":0.1}}],)"
       R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"buffers":[{"byteLength":36,"uri":)"
       R"("data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],)"
       R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
