@@ -11,7 +11,7 @@ add_custom_target(gltf_hostile_corpus DEPENDS ${HOSTILE_CORPUS_DIR}/manifest.tsv
 
 file(GLOB GLTF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(gltf_tests ${GLTF_TEST_SOURCES})
-target_link_libraries(gltf_tests PRIVATE gltf draco::draco GTest::gtest_main)
+target_link_libraries(gltf_tests PRIVATE gltf GTest::gtest_main)
 add_dependencies(gltf_tests gltf_hostile_corpus)
 target_compile_definitions(gltf_tests PRIVATE
   QUATVIEW_SAMPLES_DIR="${QUATVIEW_SAMPLES_DIR}"

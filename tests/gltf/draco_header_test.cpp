@@ -2,7 +2,7 @@
 // here by libdraco's encoder (sequential and edgebreaker, with and without metadata: entries, nested
 // sub-metadata, attribute metadata) must give the triangles libdraco then decodes and, for sequential
 // streams, its points (edgebreaker's vertices are at most its points). Every prefix of a stream is read
-// without reading past it.
+// without reading past it. libdraco comes through the gltf library (see src/gltf/CMakeLists.txt).
 #include "gltf/draco_header.h"
 
 #include <memory>
