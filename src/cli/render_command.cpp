@@ -69,14 +69,16 @@ std::string usage() {
          options_help(render_arguments()) +
          "\n"
          "The picture is at most 16384 pixels per side and 2^26 pixels in all (also for a script's size line).\n"
+         "A script's double-clicks (each draws a frame) and its pictures draw at most 2^28 pixels in all.\n"
          "Outputs are written atomically and must not be the model, the script, a reference or each other.\n"
          "\n" +
          render_reference_help() + "\n" + render_sequence_help() +
          "\n"
          "exit status: 0 written (with a reference: every comparison matches), 1 no OpenGL (OSMesa missing),\n"
-         "2 bad arguments or input (a model that fails to load, a malformed script, a reference that is\n"
-         "missing, not a PNG or of another size, a malformed trace, too many pictures), 3 an output (a PNG,\n"
-         "a trace, STATE.json or standard output) could not be written, 4 a comparison found a difference\n";
+         "2 bad arguments or input (a model that fails to load, a malformed script, a script past its budget,\n"
+         "out of memory for the picture, a reference that is missing, not a PNG or of another size, a\n"
+         "malformed trace, too many pictures), 3 an output (a PNG, a trace, STATE.json or standard output)\n"
+         "could not be written, 4 a comparison found a difference\n";
 }
 
 struct RenderArgs {
@@ -245,7 +247,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
     return finish_render_reference(*reference, *references, a.output, *picture, out, err);
   if (Expected<void> written = write_png(a.output, picture->image); !written)
     return output_error(err, written.error().message);
-  out << a.output << "\n";
+  out << printable(a.output, k_printable_path_bytes) << "\n";
   return 0;
 }
 

@@ -53,6 +53,9 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   std::future<Expected<LoadedModel>> loading =
       std::async(std::launch::async, [&model_path] { return load_model(model_path); });
 
+  // The panels measure their contents in one frame and are placed by it in the next: the picture with
+  // them is the last of a few frames.
+  const int frames = options.ui ? 4 : 1;
   std::optional<EventScript> script;
   std::optional<Error> script_error;
   glm::ivec2 size = options.size;
@@ -67,6 +70,15 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
           if (e.kind == ScriptEvent::Kind::input && e.input.type == InputEvent::Type::resize)
             size = {e.input.width, e.input.height};
         }
+      // Refused before it runs when its picks and the pictures would draw too much.
+      const std::size_t pictures = options.picture_every_s > 0.0
+                                       ? pause_count(script->end_time_s(), options.picture_every_s)
+                                   : options.turntable_pictures > 0 ? std::size_t(options.turntable_pictures)
+                                                                    : 1;
+      if (Expected<void> work =
+              check_replay_work(*script, size, int(std::min<std::size_t>(pictures, 1u << 20)) * frames);
+          !work)
+        script_error = Error{ErrorKind::bad_input, options.script_path + ": " + work.error().message};
     } else {
       script_error = parsed.error();
     }
@@ -140,10 +152,7 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   std::vector<InputEvent> panel_requests;  // none without input; ignored like a window that gets none
   const auto draw_picture = [&](double t_s) -> Expected<Image> {
     const glm::ivec2 script_window = viewer->window_size();
-    // The panels measure their contents in one frame and are placed by it in the next: draw a few frames
-    // and keep the last, so the picture is the settled layout.
-    const int frames = options.ui ? 4 : 1;
-    for (int i = 0; i < frames; ++i) {
+    for (int i = 0; i < frames; ++i) {  // the settled layout: see `frames`
       if (options.ui) {
         ui.begin_frame(size, glm::vec2(1.0f), 1.0f / 60.0f);
         draw_viewer_panels(*viewer, 0.0f, t_s, panel_requests);

@@ -94,6 +94,25 @@ def png(width, height, rgba_rows=None, lie=None):
             chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
 
 
+def png_solid(width, height):
+    """A one-colour RGBA PNG of any size, compressed row by row (an 8192² one is about 260 KB)."""
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+    row = b"\0" + b"\x80\x80\xff\xff" * width
+    packer = zlib.compressobj(9)
+    idat = b"".join(packer.compress(row) for _ in range(height)) + packer.flush()
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
+            chunk(b"IDAT", idat) + chunk(b"IEND", b""))
+
+
+def shared_image(count, image_bytes):
+    """A .glb of `count` textures and materials that all use one image from the BIN chunk."""
+    doc = json.loads(textured(image_bytes)[20:20 + struct.unpack("<I", textured(image_bytes)[12:16])[0]])
+    doc["textures"] = [{"source": 0} for _ in range(count)]
+    doc["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": i}}} for i in range(count)]
+    return glb_bytes(doc, BIN + image_bytes)
+
+
 def textured(image_bytes=None, image_uri=None, texture_index=0):
     """A .glb whose material samples one image, from the BIN chunk or a URI."""
     doc = base_doc()
@@ -297,6 +316,11 @@ case("deep_hierarchy.gltf", "warning", "",  # 100,000 nested nodes: walked witho
 case("cap_vertices.gltf", "error", "the scene has 100000000 vertices, over the cap of 67108864",
      mutate(lambda d: (d["accessors"][0].update(count=100000000), d["accessors"][0].pop("bufferView"))))
 
+# --- a key twice in one object: tinygltf reads the last value, a check that reads the first is fooled ---
+case("duplicate_count.gltf", "error", "accessors[1].count: the key appears twice in one object",
+     embedded(base_doc()).replace('"count": 3, "type": "SCALAR"', '"count": 3, "count": 4294967295, "type": "SCALAR"'))
+case("duplicate_key_escaped.gltf", "error", "meshes[0].primitives[0].attributes.POSITION: the key appears twice",
+     embedded(base_doc()).replace('"POSITION": 0', '"POSITION": 0, "POSIT\\u0049ON": 0'))
 # --- damage that costs a part, not the model ---
 case("texture_corrupt.glb", "warning", "images[0]: not a PNG or JPEG image that decodes; drawn untextured",
      textured(image_bytes=b"\x89PNG\r\n\x1a\nthis is not a png at all"))
@@ -308,6 +332,8 @@ case("texture_missing.glb", "warning", "images[0].uri 'missing.png': file not fo
      textured(image_uri="missing.png"))
 case("texture_bad_index.glb", "warning", "baseColorTexture: texture 7 does not exist (1 textures); drawn untextured",
      textured(image_bytes=png(2, 2), texture_index=7))
+# 40 textures of one 8192² image: one decode (256 MiB), not forty (10 GiB).
+case("texture_shared_8192.glb", "warning", "", shared_image(40, png_solid(8192, 8192)))
 case("image_data_uri_empty.gltf", "error", "images[0].uri: the data URI holds no base64 data",
      mutate(lambda d: d.update(images=[{"uri": "data:image/png;base64,"}])))
 case("lines_too_short.gltf", "warning", "meshes[0].primitives[1]: line strip with too few vertices (1); skipped",
@@ -344,12 +370,12 @@ case("meshopt_huge_offset.glb", "error", "it must be a whole number from 0 to 21
      meshopt(byteOffset=2 ** 40))
 
 
-def draco(stream):
+def draco(stream, index_count=3):
     doc = base_doc(len(BIN) + len(pad4(stream, b"\0")))
     doc["extensionsUsed"] = doc["extensionsRequired"] = ["KHR_draco_mesh_compression"]
     doc["bufferViews"].append({"buffer": 0, "byteOffset": len(BIN), "byteLength": len(stream)})
     doc["accessors"] = [{"componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
-                        {"componentType": 5123, "count": 3, "type": "SCALAR"}]
+                        {"componentType": 5125, "count": index_count, "type": "SCALAR"}]
     doc["meshes"][0]["primitives"][0]["extensions"] = {
         "KHR_draco_mesh_compression": {"bufferView": 2, "attributes": {"POSITION": 0}}}
     return glb_bytes(doc, BIN + pad4(stream, b"\0"))
@@ -359,6 +385,36 @@ case("draco_garbage.glb", "error", "meshes[0].primitives[0]: KHR_draco_mesh_comp
      draco(b"DRACO\x02\x02\x01" + bytes(range(7, 90))))
 case("draco_not_draco.glb", "error", "meshes[0].primitives[0]: KHR_draco_mesh_compression: the stream does not decode",
      draco(b"hello, not draco"))
+
+
+def varint(value):
+    out = b""
+    while True:
+        out += bytes([(value & 0x7F) | (0x80 if value > 0x7F else 0)])
+        value >>= 7
+        if not value:
+            return out
+
+
+def draco_header(method, faces, vertices):
+    """A Draco 2.2 mesh header declaring these counts (libdraco sizes its tables from them), then junk."""
+    head = b"DRACO\x02\x02\x01" + bytes([method]) + b"\0\0"
+    if method == 0:  # sequential: faces, points
+        return head + varint(faces) + varint(vertices) + bytes(64)
+    # edgebreaker: traversal, vertices, faces, attribute data, symbols, split symbols
+    return head + b"\0" + varint(vertices) + varint(faces) + b"\0" + varint(faces) + b"\0" + bytes(64)
+
+
+case("draco_header_faces.glb", "error",
+     "KHR_draco_mesh_compression: the stream declares 100000000 triangles (300000000 indices) but the indices "
+     "accessor 1 has 3", draco(draco_header(1, 10 ** 8, 3)))
+case("draco_header_points.glb", "error",
+     "KHR_draco_mesh_compression: the stream declares 1000 vertices but POSITION's accessor 0 has 3",
+     draco(draco_header(0, 1, 1000)))
+case("draco_header_bomb.glb", "error", "the stream declares 1000000 triangles and 3 vertices in 85 bytes, "
+     "more than 256 per byte", draco(draco_header(1, 10 ** 6, 3), index_count=3 * 10 ** 6))
+case("draco_header_metadata.glb", "error", "the stream does not decode (the Draco metadata does not parse)",
+     draco(b"DRACO\x02\x02\x01\x01\x00\x80" + varint(1) + varint(0) + varint(300)))
 case("texture_transform_overflow.glb", "warning",
      "baseColorTexture.extensions.KHR_texture_transform is not finite numbers; drawn untextured",
      glb_bytes(dict(json.loads(textured(png(1, 1))[20:20 + struct.unpack("<I", textured(png(1, 1))[12:16])[0]]),
