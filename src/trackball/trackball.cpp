@@ -40,7 +40,7 @@ double smoothstep(double s) { return s * s * (3.0 - 2.0 * s); }
 
 Trackball::Trackball() : Trackball(TrackballSettings{}) {}
 
-Trackball::Trackball(const TrackballSettings& settings) : settings_(settings) {
+Trackball::Trackball(const TrackballSettings& settings) : settings_(with_surface_rules(settings)) {
   assert(validate(settings).has_value());
   undo_.reserve(max_undo);
   redo_.reserve(max_undo);
@@ -51,7 +51,7 @@ Trackball::Trackball(const TrackballSettings& settings) : settings_(settings) {
 
 void Trackball::set_settings(const TrackballSettings& settings) {
   assert(validate(settings).has_value());
-  settings_ = settings;
+  settings_ = with_surface_rules(settings);
   update_ball();
 }
 

@@ -20,6 +20,26 @@ Expected<void> validate(const TrackballSettings& s) {
   return {};
 }
 
+TrackballSettings lecture_trackball_settings() {
+  TrackballSettings s;
+  s.surface = ProjectionSurface::sphere;
+  s.angle = ArcAngle::single;
+  s.mode = DragMode::absolute;
+  s.spin = false;
+  s.snap_deg = 0.0f;
+  return s;
+}
+
+TrackballSettings with_surface_rules(TrackballSettings s) {
+  s.angle = effective_arc_angle(s);
+  return s;
+}
+
+const char* angle_rule_label(const TrackballSettings& s) {
+  if (s.surface == ProjectionSurface::arcball) return "doubled (arcball)";
+  return name_of(s.angle);
+}
+
 const char* name_of(DragMode mode) { return mode == DragMode::absolute ? "absolute" : "incremental"; }
 const char* name_of(ArcAngle angle) { return angle == ArcAngle::single ? "single" : "doubled"; }
 const char* name_of(ProjectionSurface surface) {

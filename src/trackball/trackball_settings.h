@@ -43,6 +43,11 @@ struct TrackballSettings {
   float snap_duration_s = 0.25f;  // the slerp to the nearest canonical orientation; 0 = instant
 };
 
+// The lecture's (G. Zachmann, "Rotationen", Computer-Graphik I, University of Bremen) trackball: the plain
+// sphere z = sqrt(1 - x² - y²), the single arc angle, absolute drags (its "Variante 1"), no spin, no
+// snapping; the other fields at their defaults.
+TrackballSettings lecture_trackball_settings();
+
 // Nothing when every field is usable, otherwise a bad_input error naming the first bad field and its range.
 Expected<void> validate(const TrackballSettings& settings);
 
@@ -62,5 +67,13 @@ std::optional<RotationFrame> parse_rotation_frame(std::string_view name);
 inline ArcAngle effective_arc_angle(const TrackballSettings& s) {
   return s.surface == ProjectionSurface::arcball ? ArcAngle::doubled : s.angle;
 }
+
+// The settings as the trackball keeps them: `angle` set to the rule actually used, so STATE.json, a
+// recorded "set" line, the status line and the panel all read the one value (the arcball's is doubled).
+TrackballSettings with_surface_rules(TrackballSettings s);
+
+// The angle rule as the status line, the key's flash and the Trackball panel show it: "single",
+// "doubled", or "doubled (arcball)" when the surface forces it.
+const char* angle_rule_label(const TrackballSettings& s);
 
 }  // namespace qv

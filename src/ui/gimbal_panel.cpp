@@ -116,6 +116,26 @@ void draw_four_rings(const PanelContext& context, const FourGimbalAngles& angles
   }
 }
 
+// Said once, where the sliders are: which axes the model is shown on, and the choice of the lecture's.
+void draw_frame_note(PanelState& state, const GimbalPreset& preset) {
+  GimbalPanelState& g = state.gimbal;
+  if (preset.kind == GimbalPresetKind::apollo11) {
+    ImGui::TextDisabled("on the model's own axes (glTF: nose +z, up +y, wings x)");
+    return;
+  }
+  if (ImGui::Checkbox("lecture's frame: nose y, up z", &g.lecture_frame)) {
+    g.synced = false;
+    state.settings_dirty = true;
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("while this panel is open the model is shown turned from its own axes (glTF: nose +z, up +y)\n"
+                      "into the lecture's, so roll turns about the nose as on the slide; the orientation is the same");
+  if (!g.lecture_frame)
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.1f, 1.0f),
+                       "the model's axes differ from the lecture's: nose +z, up +y, so roll (about y) turns about "
+                       "its up");
+}
+
 }  // namespace
 
 glm::quat gimbal_view_tilt() {
@@ -125,8 +145,15 @@ glm::quat gimbal_view_tilt() {
                         glm::angleAxis(glm::radians(-30.0f), glm::vec3(0.0f, 1.0f, 0.0f)));
 }
 
+glm::quat panel_view_tilt(const PanelOutput& out) {
+  if (!out.gimbal_view && !out.lecture_view) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  const glm::quat tilt = gimbal_view_tilt();
+  if (!out.lecture_view) return tilt;
+  return glm::normalize(tilt * glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f)));  // +z up
+}
+
 GimbalPreset current_gimbal_preset(const PanelState& state) {
-  return gimbal_preset(state.gimbal.preset, all_euler_conventions()[state.convention_index]);
+  return gimbal_preset(state.gimbal.preset, all_euler_conventions()[state.convention_index], state.gimbal.lecture_frame);
 }
 
 glm::vec3 gimbal_pair_offset(bool four, float radius, float viewport_aspect) {
@@ -140,11 +167,17 @@ void update_gimbal_panel(const PanelContext& context, PanelState& state, PanelOu
   if (context.trackball_status.dragging && g.demo.player.playing) pause(g.demo.player);  // the user takes over
   if (g.demo.player.playing) {
     advance_euler_demo(g.demo, context.dt_s);
-    set_angles(state, preset, euler_demo_angles_deg(g.demo, g.demo.player.t), false, out);
+    set_angles(state, preset, letters_from_named(preset, euler_demo_angles_deg(g.demo, g.demo.player.t)), false, out);
     out.animating = true;
   }
+  if (!context.gimbal_panel_open || context.model.path.empty()) return;
+  // While the panel is open the model is shown on the preset's axes (the lecture's frame: nose y, up z).
+  if (preset.frame == AxesFrame::lecture) {
+    out.model_frame = lecture_from_model();
+    out.lecture_view = true;
+  }
   // The rings belong to the open panel, and are the current model's (its size and rotation centre).
-  if ((!g.show_rings && !g.four_gimbals) || !context.gimbal_panel_open || context.model.path.empty()) return;
+  if (!g.show_rings && !g.four_gimbals) return;
   out.gimbal_view = true;
   glm::quat q = out.orientation ? *out.orientation : context.orientation;
   sync_angles(q, state, preset);
@@ -186,8 +219,6 @@ void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutp
     }
     ImGui::EndCombo();
   }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("the model's axes: nose +z, up +y, wings along x (glTF's frame, the bundled aircraft's)");
   if (g.preset == GimbalPresetKind::convention && draw_convention_combo(state.convention_index)) {
     state.settings_dirty = true;
     g.synced = false;
@@ -196,13 +227,14 @@ void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutp
   sync_angles(out.orientation ? *out.orientation : context.orientation, state, preset);
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("%s", preset.formula);
+  draw_frame_note(state, preset);
   ImGui::PopTextWrapPos();
 
   // --- Euler angles ---
   bool changed = false;
   const bool tait_bryan = !preset.convention.is_proper();
   glm::dvec3 angles = g.angles_deg;
-  for (int i = 0; i < 3; ++i) {
+  for (int i : preset.named_order) {  // in the lecture's order: yaw, pitch, roll
     float v = static_cast<float>(angles[i]);
     float lo = -180.0f, hi = 180.0f;
     if (reads_0_to_360(preset))
@@ -230,6 +262,15 @@ void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutp
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("set the middle angle to its singular value");
   ImGui::SameLine();
   if (ImGui::Button("Zero")) set_angles(state, preset, glm::dvec3(0.0), true, out);
+  if (preset.kind == GimbalPresetKind::aircraft) {
+    ImGui::SameLine();
+    if (ImGui::Button("the slide's values"))
+      set_angles(state, preset,
+                 letters_from_named(preset, {kLectureSliderYawDeg, kLectureSliderPitchDeg, kLectureSliderRollDeg}),
+                 true, out);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("yaw 136, pitch 19.8, roll 12.8: the sliders on the lecture's slide (rpy:12.8,19.8,136)");
+  }
   if (preset.pad_deg) {
     ImGui::SameLine();
     if (ImGui::Button("Collins' pad values")) set_angles(state, preset, *preset.pad_deg, true, out);
@@ -255,7 +296,7 @@ void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutp
     EulerDemo& demo = g.demo;
     if (ImGui::BeginTable("orientations", 4, ImGuiTableFlags_SizingStretchSame)) {
       ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed);
-      for (int i = 0; i < 3; ++i) ImGui::TableSetupColumn(preset.angle_names[i].c_str());
+      for (const char* title : preset.column_titles) ImGui::TableSetupColumn(title);
       ImGui::TableHeadersRow();
       for (int row = 0; row < 2; ++row) {
         glm::dvec3& triple = row == 0 ? demo.from_deg : demo.to_deg;
@@ -281,7 +322,7 @@ void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutp
     for (int row = 0; row < 2; ++row) {
       if (row > 0) ImGui::SameLine();
       if (ImGui::Button(row == 0 ? "1: set from current" : "2: set from current")) {
-        (row == 0 ? demo.from_deg : demo.to_deg) = g.angles_deg;
+        (row == 0 ? demo.from_deg : demo.to_deg) = named_from_letters(preset, g.angles_deg);
         state.settings_dirty = true;
       }
     }
@@ -300,7 +341,7 @@ void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutp
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("t").x - ImGui::GetStyle().ItemInnerSpacing.x * 2.0f);
     if (value_slider("t", &t, 0.0f, 1.0f, NumberKind::parameter, "")) {
       scrub(demo.player, t);
-      set_angles(state, preset, euler_demo_angles_deg(demo, demo.player.t), false, out);
+      set_angles(state, preset, letters_from_named(preset, euler_demo_angles_deg(demo, demo.player.t)), false, out);
     }
     ImGui::TextDisabled("lerps the typed angles; the sliders follow");
   }

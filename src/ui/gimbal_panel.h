@@ -16,8 +16,9 @@ namespace qv {
 void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutput& out);
 
 // Every frame, even with the panel collapsed: plays the animation; while the panel is open (hidden by Tab
-// counts as open) and "display gimbals" or the four-gimbal mode is on, puts the rings (solid, lit, each
-// labelled with its axis and angle) in the scene and asks for the gimbal view.
+// counts as open) shows the model in the preset's frame (PanelOutput::model_frame), and when "display
+// gimbals" or the four-gimbal mode is on, puts the rings (solid, lit, each labelled with its axis and
+// angle) in the scene and asks for the gimbal view.
 void update_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutput& out);
 
 // The preset the panel is in (its convention from the shared combo for GimbalPresetKind::convention).
@@ -26,6 +27,9 @@ GimbalPreset current_gimbal_preset(const PanelState& state);
 // The camera's tilt while the rings show (camera.h's CameraState::tilt): the scene seen from above and to
 // the side, so that no ring of the zero pose is edge-on.
 glm::quat gimbal_view_tilt();
+// The tilt the panels' output asks for: the gimbal view, and with the lecture's frame its up (+z) turned
+// up on the screen (seen from behind the aircraft, above and to the side); otherwise none.
+glm::quat panel_view_tilt(const PanelOutput& out);
 
 // Where the four-gimbal mode puts its two copies, for a model of bounding radius `radius`: in a viewport
 // wider than tall three gimbals on the left and four on the right, else three above and four below.

@@ -249,8 +249,8 @@ void draw_interpolation_panel(const PanelContext& context, PanelState& state, Pa
   options.size = ImVec2(0.0f, 110.0f);
   options.marker_x = s.player.t;
   options.x_label = "t from 0 to 1";
-  options.y_label = "angular speed, rad per unit t";
-  ImGui::TextDisabled("angular speed over t (rad per unit t)");
+  options.y_label = "angular speed, degrees per unit t";
+  ImGui::TextDisabled("angular speed over t (degrees per unit t)");
   draw_plot("speed", series, options);
 }
 

@@ -79,7 +79,7 @@ std::vector<double> angular_speed_curve(InterpolationMethod method, const Interp
       if (gaps) gaps->push_back(i);
       continue;
     }
-    speeds[static_cast<std::size_t>(i)] = w;
+    speeds[static_cast<std::size_t>(i)] = w * (180.0 / 3.14159265358979323846);  // rad -> degrees
   }
   return speeds;
 }

@@ -92,12 +92,18 @@ struct PanelOutput {
   bool hide_model = false;         // the ghosts replace the model (comparison strips)
   bool animating = false;          // a panel animates: the host must draw the next frame too
   bool gimbal_view = false;        // the camera looks from gimbal_view_tilt() (no ring edge-on)
+  bool lecture_view = false;       // ... with the lecture's up (+z) up on the screen
+  // The model (and its ghosts) drawn as orientation * model_frame: shown on other axes than its own, the
+  // orientation unchanged (the Euler gimbals panel's lecture frame).
+  glm::quat model_frame{1.0f, 0.0f, 0.0f, 0.0f};
 
   // Back to "no requests", keeping the vectors' storage: the host reuses one PanelOutput every frame.
   void clear() {
     orientation.reset();
     orientation_step = false;
     trackball_changed = undo = redo = reset = snap = reload = hide_model = animating = gimbal_view = false;
+    lecture_view = false;
+    model_frame = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     open_path.reset();
     camera.reset();
     status.clear();

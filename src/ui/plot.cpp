@@ -77,17 +77,36 @@ void draw_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     ImGui::SetTooltip("x: %s\ny: %s", options.x_label, options.y_label);
 
   // Legend: one coloured swatch and label per series, wrapped like text.
+  const float swatch = 12.0f, gap = 2.0f, spacing = ImGui::GetStyle().ItemSpacing.x;
+  std::vector<float> widths;
+  for (const PlotSeries& s : series) widths.push_back(swatch + gap + ImGui::CalcTextSize(s.label.c_str()).x);
+  const std::vector<int> rows = legend_rows(widths, ImGui::GetContentRegionAvail().x, spacing);
   for (std::size_t i = 0; i < series.size(); ++i) {
-    if (i > 0) ImGui::SameLine();
+    if (i > 0 && rows[i] == rows[i - 1]) ImGui::SameLine();
     ImVec2 c = ImGui::GetCursorScreenPos();
     float h = ImGui::GetTextLineHeight();
     ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(c.x, c.y + h * 0.35f), ImVec2(c.x + 10, c.y + h * 0.65f),
                                               series[i].color);
-    ImGui::Dummy(ImVec2(12, h));
-    ImGui::SameLine(0.0f, 2.0f);
+    ImGui::Dummy(ImVec2(swatch, h));
+    ImGui::SameLine(0.0f, gap);
     ImGui::TextUnformatted(series[i].label.c_str());
   }
   ImGui::PopID();
+}
+
+std::vector<int> legend_rows(const std::vector<float>& widths, float available, float spacing) {
+  std::vector<int> rows;
+  int row = 0;
+  float x = 0.0f;  // where the next entry of this row would start
+  for (std::size_t i = 0; i < widths.size(); ++i) {
+    if (i > 0 && x + widths[i] > available) {
+      ++row;
+      x = 0.0f;
+    }
+    rows.push_back(row);
+    x += widths[i] + spacing;
+  }
+  return rows;
 }
 
 }  // namespace qv

@@ -1,6 +1,6 @@
 // plot.h: several curves in one box, drawn with ImGui's draw list (ImGui 1.86's PlotLines draws one
 // curve; there is no ImPlot in Debian). Optional log10 y axis for error plots, a vertical marker (the
-// interpolation's t) and a legend. No GL calls.
+// interpolation's t) and a legend that wraps to the width it has. No GL calls.
 #pragma once
 
 #include <string>
@@ -25,5 +25,10 @@ struct PlotOptions {
 };
 
 void draw_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& options);
+
+// The legend's rows: entries of the given widths (pixels) placed left to right with `spacing` between
+// them, a new row whenever the next would pass `available`; the row of each entry. An entry wider than
+// the whole width gets a row of its own.
+std::vector<int> legend_rows(const std::vector<float>& widths, float available, float spacing);
 
 }  // namespace qv

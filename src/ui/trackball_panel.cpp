@@ -43,10 +43,8 @@ void draw_trackball_panel(PanelContext& context, PanelOutput& out) {
   ImGui::BeginDisabled(s.surface == ProjectionSurface::arcball);
   changed |= enum_combo("angle rule", s.angle, {ArcAngle::single, ArcAngle::doubled});
   ImGui::EndDisabled();
-  if (s.surface == ProjectionSurface::arcball) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("(doubled)");
-  }
+  if (s.surface == ProjectionSurface::arcball && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s: the arcball is Shoemake's rule", angle_rule_label(s));
   changed |= enum_combo("ball", s.ball, {BallShape::circle, BallShape::ellipse});
   ImGui::Checkbox("ball = model silhouette", &viewer.ball_follows_model);
   ImGui::BeginDisabled(viewer.ball_follows_model);

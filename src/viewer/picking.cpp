@@ -53,9 +53,10 @@ void Viewer::resolve_pick(const PixelRect& view_px, glm::ivec2 window_size, glm:
     settings_.axis_demo.point = before_axis;
     std::snprintf(buf, sizeof buf, "axis pivot at (%.3g, %.3g, %.3g)", before_axis.x, before_axis.y, before_axis.z);
   } else {
-    glm::vec3 object = settings_.orbit_camera
-                           ? before_axis  // the view carries the turn: drawn coordinates are the object's
-                           : pivot_ + glm::conjugate(trackball_.orientation()) * (before_axis - pivot_);
+    // In orbit mode the view carries the trackball's turn, and only the model frame is left to undo.
+    const glm::quat turn =
+        settings_.orbit_camera ? model_frame_ : glm::normalize(trackball_.orientation() * model_frame_);
+    glm::vec3 object = pivot_ + glm::conjugate(turn) * (before_axis - pivot_);
     // The new centre is a fixed point of the turn, so it is drawn at its object position; centring the
     // camera on it keeps the picked point under the view axis (the model slides, as in MeshLab).
     pivot_ = object;

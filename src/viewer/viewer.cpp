@@ -262,6 +262,13 @@ void Viewer::set_view_tilt(const glm::quat& tilt) {
   dirty_ = true;
 }
 
+void Viewer::set_model_frame(const glm::quat& frame) {
+  const glm::quat f = glm::length(frame) > 0.5f ? glm::normalize(frame) : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  if (f == model_frame_) return;
+  model_frame_ = f;
+  dirty_ = true;
+}
+
 void Viewer::begin_pan(glm::vec2 px) {
   panning_ = true;
   pan_start_px_ = px;
@@ -418,10 +425,11 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
     glm::mat4 orbit =
         glm::translate(glm::mat4(1.0f), pivot_) * glm::mat4_cast(q) * glm::translate(glm::mat4(1.0f), -pivot_);
     params.view = camera_view_.view * orbit;
+    params.orientation = model_frame_;
     params.eye_world = pivot_ + glm::conjugate(q) * (camera_view_.eye - pivot_);
     params.light_dir_world = glm::conjugate(q) * light_world;
   } else {
-    params.orientation = q;
+    params.orientation = glm::normalize(q * model_frame_);
     params.view = camera_view_.view;
     params.eye_world = camera_view_.eye;
     params.light_dir_world = light_world;
@@ -532,7 +540,7 @@ void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const M
     // Ghosts show absolute orientations, so they are drawn as in rotate-object mode whatever the camera
     // does: turned about the pivot, shrunk about it, then moved by the offset.
     MeshDrawParams g = params;
-    g.orientation = ghost.orientation;
+    g.orientation = glm::normalize(ghost.orientation * model_frame_);
     g.axis_rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     g.axis_as_matrix = false;
     g.view = camera_view_.view * glm::translate(glm::mat4(1.0f), pivot_ + ghost.offset) *

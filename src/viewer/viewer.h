@@ -189,6 +189,10 @@ class Viewer {
   std::vector<GhostCopy>& ghosts() { return ghosts_; }
   // Draw only the ghosts, not the model itself (the comparison strips replace it).
   void set_hide_model(bool hide) { hide_model_ = hide; }
+  // The model and its ghosts drawn as orientation * frame (unit): shown on other axes than its own, the
+  // orientation unchanged (the Euler gimbals panel shows it in the lecture's frame).
+  void set_model_frame(const glm::quat& frame);
+  glm::quat model_frame() const { return model_frame_; }
   // A panel animates: keep drawing frames until the next frame() (which clears the request).
   void request_animation_frame() { animation_requested_ = true; }
   glm::quat axis_demo_rotation() const;
@@ -260,6 +264,7 @@ class Viewer {
   // One torus per ring colour, uploaded when the colour first appears (a handful: the axes, lock, white).
   std::vector<std::pair<glm::vec4, std::unique_ptr<GpuMesh>>> ring_meshes_;
   bool hide_model_ = false;
+  glm::quat model_frame_{1.0f, 0.0f, 0.0f, 0.0f};
   float frame_ms_ = 0.0f;
   bool animation_requested_ = false;
   PanelState panel_state_;

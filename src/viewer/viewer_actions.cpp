@@ -145,9 +145,7 @@ std::string Viewer::action_state(ViewerAction action) const {
   char buf[48];
   switch (action) {
     case A::cycle_mode: return s.mode == DragMode::absolute ? "absolute" : "incremental";
-    case A::cycle_angle_rule:
-      if (s.surface == ProjectionSurface::arcball) return "doubled (arcball)";
-      return s.angle == ArcAngle::single ? "single" : "doubled";
+    case A::cycle_angle_rule: return angle_rule_label(s);
     case A::cycle_surface:
       return s.surface == ProjectionSurface::sphere ? "sphere"
              : s.surface == ProjectionSurface::bell ? "bell"
@@ -182,8 +180,7 @@ std::string Viewer::mode_line() const {
   using A = ViewerAction;
   const TrackballSettings& s = trackball_.settings();
   const char* dot = " \xC2\xB7 ";  // U+00B7 middle dot, in ImGui's default font
-  std::string line = action_state(A::cycle_mode) + dot + action_state(A::cycle_surface) + dot +
-                     (s.surface == ProjectionSurface::arcball ? "doubled" : action_state(A::cycle_angle_rule));
+  std::string line = action_state(A::cycle_mode) + dot + action_state(A::cycle_surface) + dot + name_of(s.angle);
   if (s.ball == BallShape::ellipse) line += std::string(dot) + "ellipse";
   char buf[48];
   if (!s.spin)

@@ -293,7 +293,8 @@ void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput
   viewer.ghosts().swap(out.ghosts);  // swap, not move: both buffers stay allocated for the next frames
   viewer.rings().swap(out.rings);
   viewer.set_hide_model(out.hide_model);
-  viewer.set_view_tilt(out.gimbal_view ? gimbal_view_tilt() : glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
+  viewer.set_view_tilt(panel_view_tilt(out));
+  viewer.set_model_frame(out.model_frame);
   if (out.animating) viewer.request_animation_frame();
   if (out.orientation || out.trackball_changed || scene_changed) viewer.mark_dirty();
 }

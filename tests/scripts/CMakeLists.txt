@@ -1,5 +1,5 @@
 # Event scripts: the format, the recorder and the replay through Viewer::handle; STATE.json.
-add_executable(scripts_tests ${CMAKE_CURRENT_SOURCE_DIR}/event_script_test.cpp
+add_executable(scripts_tests ${CMAKE_CURRENT_SOURCE_DIR}/event_script_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/one_truth_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/script_replay_test.cpp)
 target_link_libraries(scripts_tests PRIVATE scripts GTest::gtest_main)
 gtest_discover_tests(scripts_tests PROPERTIES LABELS scripts)

@@ -135,14 +135,18 @@ TEST(Interpolation, MatrixLerpThroughAHalfTurnJumpsAtTheMiddle) {
 }
 
 TEST(Interpolation, SlerpTurnsAtAConstantRateAndNlerpRushesInTheMiddle) {
-  // 120 degrees about z: slerp's speed is 2 pi / 3 rad per unit t everywhere.
+  // 120 degrees about z: slerp's speed is 120 degrees per unit t everywhere.
   double theta = 2.0 * 3.14159265358979323846 / 3.0;
   InterpolationSetup s = setup_between({1, 0, 0, 0}, glm::angleAxis(theta, glm::dvec3(0, 0, 1)));
   std::vector<double> slerp_speed = angular_speed_curve(InterpolationMethod::slerp, s, 21);
-  for (double w : slerp_speed) EXPECT_NEAR(w, theta, 1e-5);
+  for (double w : slerp_speed) EXPECT_NEAR(w, 120.0, 1e-3);
   std::vector<double> nlerp_speed = angular_speed_curve(InterpolationMethod::nlerp, s, 21);
-  EXPECT_LT(nlerp_speed.front(), theta);
-  EXPECT_GT(nlerp_speed[10], theta);
+  EXPECT_LT(nlerp_speed.front(), 120.0);
+  EXPECT_GT(nlerp_speed[10], 120.0);
+  // nlerp's speed at the ends, in closed form: q(t) = normalize((1 - t) q1 + t q2) over a half-angle
+  // a = 60 degrees turns by 2 atan(t sin a / (1 - t + t cos a)), whose slope at t = 0 is 2 sin a rad per
+  // unit t: 2 sin 60 = 1.7320508 rad = 99.2392 degrees.
+  EXPECT_NEAR(nlerp_speed.front(), 2.0 * std::sin(theta / 2.0) * 180.0 / 3.14159265358979323846, 1e-2);
 }
 
 }  // namespace

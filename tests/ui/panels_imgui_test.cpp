@@ -168,16 +168,16 @@ TEST_F(PanelsFrame, TheEulerDemoDrivesTheOrientationWithTheTypedLerp) {
   frame();
   state_.gimbal.preset = GimbalPresetKind::aircraft;
   state_.gimbal.demo.from_deg = {0, 0, 0};
-  state_.gimbal.demo.to_deg = {0, 0, 360};  // one whole yaw turn, typed
+  state_.gimbal.demo.to_deg = {360, 0, 0};  // one whole yaw turn, typed in the Yaw column
   state_.gimbal.demo.speed_per_s = 0.5;
   play(state_.gimbal.demo.player);
-  context_.dt_s = 0.5f;  // a quarter of the way: yaw 90 about up (+y)
+  context_.dt_s = 0.5f;  // a quarter of the way: yaw 90 about the lecture's up (+z)
   PanelOutput out = frame();
   ASSERT_TRUE(out.orientation.has_value());
   EXPECT_FALSE(out.orientation_step);  // live, like a slider
   EXPECT_TRUE(out.animating);
-  EXPECT_LT(glm::length(*out.orientation * glm::vec3(0, 0, 1) - glm::vec3(1, 0, 0)), 1e-6f);
-  EXPECT_NEAR(state_.gimbal.angles_deg[2], 90.0, 1e-9);  // the sliders follow the typed lerp
+  EXPECT_LT(glm::length(*out.orientation * glm::vec3(1, 0, 0) - glm::vec3(0, 1, 0)), 1e-6f);
+  EXPECT_NEAR(state_.gimbal.angles_deg[2], 90.0, 1e-9);  // the sliders follow (yaw is rpy's third letter)
 }
 
 TEST_F(PanelsFrame, PanelChoicesGoThroughImGuisIniReaderAndWriter) {
