@@ -35,6 +35,7 @@ constexpr FieldName k_setting_names[] = {
     {setting_snap_deg, "snap_deg"},
     {setting_frame, "frame"},
     {setting_snap_duration_s, "snap_duration_s"},
+    {setting_skip_back_transform, "skip_back_transform"},
     {setting_interactive_frames, "interactive_frames"},
 };
 
@@ -215,6 +216,7 @@ class LineParser {
         case setting_ball: ok = choice("ball", parse_ball_shape, "circle, ellipse", &s.ball); break;
         case setting_frame: ok = choice("frame", parse_rotation_frame, "world, object", &s.frame); break;
         case setting_spin: ok = boolean("spin", &s.spin); break;
+        case setting_skip_back_transform: ok = boolean("skip_back_transform", &s.skip_back_transform); break;
         case setting_interactive_frames: ok = boolean("interactive_frames", &change->interactive_frames); break;
         case setting_radius_fraction: ok = float_number("radius_fraction", &s.radius_fraction); break;
         case setting_gain: ok = float_number("gain", &s.gain); break;
@@ -315,6 +317,7 @@ void apply(const SettingsChange& change, TrackballSettings& s) {
   if (f & setting_snap_deg) s.snap_deg = v.snap_deg;
   if (f & setting_frame) s.frame = v.frame;
   if (f & setting_snap_duration_s) s.snap_duration_s = v.snap_duration_s;
+  if (f & setting_skip_back_transform) s.skip_back_transform = v.skip_back_transform;
 }
 
 SettingsChange change_between(const TrackballSettings& a, const TrackballSettings& b) {
@@ -331,6 +334,7 @@ SettingsChange change_between(const TrackballSettings& a, const TrackballSetting
   if (a.snap_deg != b.snap_deg) c.fields |= setting_snap_deg;
   if (a.frame != b.frame) c.fields |= setting_frame;
   if (a.snap_duration_s != b.snap_duration_s) c.fields |= setting_snap_duration_s;
+  if (a.skip_back_transform != b.skip_back_transform) c.fields |= setting_skip_back_transform;
   return c;
 }
 
@@ -472,6 +476,7 @@ void write_settings_fields(JsonWriter& json, const SettingsChange& change) {
       case setting_ball: json.value(name_of(s.ball)); break;
       case setting_frame: json.value(name_of(s.frame)); break;
       case setting_spin: json.value(s.spin); break;
+      case setting_skip_back_transform: json.value(s.skip_back_transform); break;
       case setting_radius_fraction: json.value_shortest_float(s.radius_fraction); break;
       case setting_gain: json.value_shortest_float(s.gain); break;
       case setting_half_life_s: json.value_shortest_float(s.spin_half_life_s); break;

@@ -39,10 +39,11 @@ enum SettingField : unsigned {
   setting_snap_deg = 1u << 9,
   setting_frame = 1u << 10,
   setting_snap_duration_s = 1u << 11,
-  setting_all = (1u << 12) - 1,  // the trackball's settings
+  setting_skip_back_transform = 1u << 12,
+  setting_all = (1u << 13) - 1,  // the trackball's settings
   // The viewer's, not the trackball's: lighter frames while moving (viewer/frame_quality.h). Only the
   // window draws interactive frames; a headless replay keeps the value and draws its still picture.
-  setting_interactive_frames = 1u << 12,
+  setting_interactive_frames = 1u << 13,
 };
 
 // A "set" line changes only the fields it names; the others keep their earlier values.

@@ -90,7 +90,9 @@ glm::vec3 Trackball::surface_point(glm::vec2 px) const {
   return project_to_surface(settings_.surface, window_to_ball(px, ball_), 1.0f);
 }
 
-glm::vec3 Trackball::camera_to_frame(glm::vec3 v, const glm::quat& base, RotationFrame frame) const {
+glm::vec3 Trackball::camera_to_frame(glm::vec3 v, const glm::quat& base, RotationFrame frame,
+                                     bool back_transform) const {
+  if (!back_transform) return v;  // the teaching mistake: camera coordinates taken as the frame's
   const glm::vec3 w = world_from_camera_ * v;
   return frame == RotationFrame::world ? w : glm::conjugate(base) * w;
 }
@@ -102,7 +104,7 @@ glm::vec3 Trackball::frame_to_camera(glm::vec3 v, const glm::quat& base, Rotatio
 
 // The rotation for p0 -> p1 (camera space) expressed in the frame's coordinates, locked to an exact
 // coordinate axis by the Shift constraint or by axis snapping.
-glm::quat Trackball::drag_delta(glm::vec3 p0, glm::vec3 p1, const glm::quat& base) {
+glm::quat Trackball::drag_delta(glm::vec3 p0, glm::vec3 p1, const glm::quat& base, bool back_transform) {
   const RotationFrame frame = settings_.frame;
   const ArcAngle rule = effective_arc_angle(settings_);
   const float factor = arc_angle_factor(rule) * settings_.gain;
@@ -118,7 +120,7 @@ glm::quat Trackball::drag_delta(glm::vec3 p0, glm::vec3 p1, const glm::quat& bas
   if (constrained_) return about(constraint_axis_);
 
   const glm::quat d_camera = drag_rotation(p0, p1, rule, settings_.gain);
-  const glm::vec3 v = camera_to_frame(glm::vec3(d_camera.x, d_camera.y, d_camera.z), base, frame);
+  const glm::vec3 v = camera_to_frame(glm::vec3(d_camera.x, d_camera.y, d_camera.z), base, frame, back_transform);
   const float s = glm::length(v);
   glm::vec3 snapped;
   if (settings_.snap_deg > 0.0f && s > 1e-7f && snap_axis(v / s, radians(settings_.snap_deg), &snapped)) {
@@ -153,6 +155,8 @@ bool Trackball::press(glm::vec2 px, PressOptions options, double t_s) {
   }
   history_.clear();
   history_.add(t_s, q_);
+  reference_ = q_;
+  reference_valid_ = settings_.skip_back_transform;
   return false;
 }
 
@@ -161,14 +165,20 @@ bool Trackball::move(glm::vec2 px, double t_s) {
   last_px_ = px;
   const glm::quat before = q_;
   const glm::vec3 p = surface_point(px);
+  const bool skip = settings_.skip_back_transform;
+  // With the back-transform skipped, the right rotation is followed alongside (first, so that the lock
+  // state the overlay shows is the one of the orientation actually used).
   if (settings_.mode == DragMode::absolute) {
     // Path independent: only the press point and the current point matter.
-    q_ = compose(drag_delta(p_press_, p, q_press_), q_press_, settings_.frame);
+    if (skip) reference_ = compose(drag_delta(p_press_, p, q_press_, true), q_press_, settings_.frame);
+    q_ = compose(drag_delta(p_press_, p, q_press_, !skip), q_press_, settings_.frame);
     p_from_ = p_press_;
   } else {
-    q_ = compose(drag_delta(p_now_, p, q_), q_, settings_.frame);
+    if (skip) reference_ = compose(drag_delta(p_now_, p, reference_, true), reference_, settings_.frame);
+    q_ = compose(drag_delta(p_now_, p, q_, !skip), q_, settings_.frame);
     p_from_ = p_now_;
   }
+  reference_valid_ = skip;
   p_now_ = p;
   history_.add(t_s, q_);
   return !same(before, q_);
@@ -203,6 +213,7 @@ bool Trackball::cancel() {
   if (dragging_) {
     const bool changed = !same(q_, q_press_);
     q_ = q_press_;  // bit for bit: the press orientation was stored, not recomputed
+    reference_valid_ = false;
     dragging_ = false;
     locked_ = false;
     history_.clear();
@@ -222,6 +233,7 @@ void Trackball::end_drag() {
 void Trackball::stop_motion() {
   spinning_ = false;
   animating_ = false;
+  reference_valid_ = false;  // whatever moves the orientation next, the last drag's comparison is over
 }
 
 // --- Time ---
@@ -229,6 +241,7 @@ void Trackball::stop_motion() {
 bool Trackball::update(double t_s) {
   const glm::quat before = q_;
   if (spinning_) {
+    reference_valid_ = false;
     double dt = t_s - spin_t0_s_;
     if (dt >= spin_stop_after_s_) {
       dt = spin_stop_after_s_;

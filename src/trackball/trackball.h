@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -96,12 +97,19 @@ class Trackball {
   glm::vec3 spin_axis() const { return spin_axis_; }  // unit, in spin_frame() coordinates
   double spin_speed_rad_s() const;                    // at the last update() (0 when not spinning)
   DragOverlay drag_overlay() const;
+  // With skip_back_transform on: the orientation the last drag would have given with the drag axis
+  // turned back from camera space into the frame (the right one), from its press until anything else
+  // moves the orientation; otherwise nothing.
+  std::optional<glm::quat> back_transformed_reference() const {
+    if (!reference_valid_ || !settings_.skip_back_transform) return std::nullopt;
+    return reference_;
+  }
 
  private:
   glm::vec3 surface_point(glm::vec2 px) const;
-  glm::vec3 camera_to_frame(glm::vec3 v, const glm::quat& base, RotationFrame frame) const;
+  glm::vec3 camera_to_frame(glm::vec3 v, const glm::quat& base, RotationFrame frame, bool back_transform) const;
   glm::vec3 frame_to_camera(glm::vec3 v, const glm::quat& base, RotationFrame frame) const;
-  glm::quat drag_delta(glm::vec3 p0, glm::vec3 p1, const glm::quat& base);
+  glm::quat drag_delta(glm::vec3 p0, glm::vec3 p1, const glm::quat& base, bool back_transform);
   void update_ball();
   void end_drag();
   void stop_motion();
@@ -130,6 +138,8 @@ class Trackball {
   glm::vec3 locked_axis_{1.0f, 0.0f, 0.0f};      // frame coordinates
   glm::vec3 locked_axis_camera_{1.0f, 0.0f, 0.0f};
   MotionHistory history_;
+  glm::quat reference_{1.0f, 0.0f, 0.0f, 0.0f};  // the drag done right (skip_back_transform)
+  bool reference_valid_ = false;
 
   // Spin: q = R(axis, angle(t - t0)) * q0 (world) or q0 * R (object)
   bool spinning_ = false;

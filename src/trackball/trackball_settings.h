@@ -41,6 +41,11 @@ struct TrackballSettings {
   float snap_deg = 0.0f;          // lock the drag axis to a coordinate axis within this angle; 0 = off
   RotationFrame frame = RotationFrame::world;
   float snap_duration_s = 0.25f;  // the slerp to the nearest canonical orientation; 0 = instant
+  // Teaching, wrong on purpose: the drag axis, born in camera space, is used as if it were already in the
+  // frame's coordinates (the lecture's warning: it must be turned back into world or object coordinates).
+  // In the object frame the model then turns about the wrong axis; the Trackball follows the right one
+  // alongside (Trackball::back_transformed_reference).
+  bool skip_back_transform = false;
 };
 
 // The lecture's (G. Zachmann, "Rotationen", Computer-Graphik I, University of Bremen) trackball: the plain

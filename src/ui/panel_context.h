@@ -28,6 +28,10 @@ struct TrackballStatus {
   bool axis_locked = false;     // a Shift constraint or a snapped axis is in effect in this drag
   bool constrained = false;     // ... and it is Shift's constraint
   glm::vec3 axis_camera{0.0f};  // the locked axis, camera space (unit)
+  // skip_back_transform: the last drag done right (Trackball::back_transformed_reference), and whether
+  // the camera's axes are the world's (then the world frame shows no difference).
+  std::optional<glm::quat> reference;
+  bool camera_unturned = true;
 };
 
 // The loaded model as the Model panel shows it (the host copies it from its loader's summary).

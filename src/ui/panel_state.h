@@ -15,6 +15,7 @@
 #include "ui/gimbal_presets.h"
 #include "ui/interpolation_player.h"
 #include "ui/panel_layout.h"
+#include "ui/trackball_lessons.h"
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
 
@@ -86,6 +87,7 @@ struct ModelPanelState {
 
 struct PanelState {
   int convention_index = 0;  // into all_euler_conventions(); shared by every panel
+  TrackballLessonState trackball_lessons;
   OrientationPanelState orientation;
   GimbalPanelState gimbal;
   InterpolationPanelState interpolation;

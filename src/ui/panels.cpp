@@ -62,7 +62,7 @@ void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
     if (windows.open()) contents();
     windows.end();
   };
-  panel(trackball, [&] { draw_trackball_panel(context, out); });
+  panel(trackball, [&] { draw_trackball_panel(context, state.trackball_lessons, out); });
   panel(orientation, [&] { draw_orientation_panel(context, state, out); });
   panel(gimbals, [&] { draw_gimbal_panel(context, state, out); });
   panel(interpolation, [&] { draw_interpolation_panel(context, state, out); });

@@ -30,10 +30,10 @@ const char* axis_name(glm::vec3 a) {
 
 }  // namespace
 
-void draw_trackball_panel(PanelContext& context, PanelOutput& out) {
+void draw_trackball_panel(PanelContext& context, TrackballLessonState& lessons, PanelOutput& out) {
   TrackballSettings s = context.trackball;
   ViewerSettings& viewer = *context.viewer;
-  bool changed = false;
+  bool changed = draw_lecture_trackball_button(s);
 
   changed |= enum_combo("variant", s.mode, {DragMode::absolute, DragMode::incremental});
   if (ImGui::IsItemHovered())
@@ -65,6 +65,7 @@ void draw_trackball_panel(PanelContext& context, PanelOutput& out) {
   changed |= value_slider("axis snap", &s.snap_deg, 0.0f, 45.0f, NumberKind::degrees_short, "deg", "off");
   changed |= enum_combo("axis frame", s.frame, {RotationFrame::world, RotationFrame::object});
   changed |= value_slider("snap time", &s.snap_duration_s, 0.0f, 2.0f, NumberKind::fraction, "s");
+  changed |= draw_back_transform_lesson(context, s, out);
   const TrackballStatus& st = context.trackball_status;
   if (st.axis_locked)
     ImGui::TextColored(ImVec4(0.3f, 1.0f, 0.5f, 1.0f), "constraint: %s axis (%s)", axis_name(st.axis_camera),
@@ -99,6 +100,8 @@ void draw_trackball_panel(PanelContext& context, PanelOutput& out) {
     ImGui::SameLine();
     ImGui::Text("spin %s deg/s", format_number(st.spin_speed_deg_s, NumberKind::whole).c_str());
   }
+
+  draw_closed_loop(s, lessons);
 
   if (changed) {
     if (const Expected<void> valid = validate(s)) {

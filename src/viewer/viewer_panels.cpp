@@ -176,6 +176,8 @@ void fill_panel_context(Viewer& viewer, float dt_s, PanelContext& c) {
   st.axis_locked = drag.active && drag.axis_locked;
   st.constrained = drag.constrained;
   st.axis_camera = drag.axis_camera;
+  st.reference = tb.back_transformed_reference();
+  st.camera_unturned = viewer.view_tilt() == glm::quat(1.0f, 0.0f, 0.0f, 0.0f) && viewer.camera_state().file_camera < 0;
   c.viewer = &viewer.settings();
 
   ModelInfo& m = c.model;

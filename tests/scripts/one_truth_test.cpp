@@ -103,5 +103,23 @@ TEST(OneTruth, TheLecturesRollPitchYawIsOneRotationInTheCliThePanelAndStateJson)
   EXPECT_LT(angle_between(sent->rotation, slide), 1e-6);
 }
 
+TEST(OneTruth, SkippingTheBackTransformIsASettingLikeTheOthers) {
+  // A set line turns it on, STATE.json reports it under the same key, and a recording of the change
+  // names it again.
+  Viewer viewer;
+  viewer.set_window_size({800, 600});
+  ASSERT_EQ(replay_line(viewer, "{\"t\":0,\"event\":\"set\",\"skip_back_transform\":true,\"frame\":\"object\"}\n"), "");
+  EXPECT_TRUE(viewer.trackball().settings().skip_back_transform);
+  EXPECT_TRUE(member(member(state_of(viewer), "settings"), "skip_back_transform").boolean);
+  TrackballSettings before;
+  const SettingsChange change = change_between(before, viewer.trackball().settings());
+  EXPECT_EQ(change.fields, static_cast<unsigned>(setting_skip_back_transform | setting_frame));
+  ScriptEvent e;
+  e.kind = ScriptEvent::Kind::set;
+  e.settings = change;
+  EXPECT_NE(format_script_event(e).find("\"skip_back_transform\":true"), std::string::npos);
+  EXPECT_EQ(replay_line(viewer, "{\"t\":0,\"event\":\"set\",\"skip_back_transform\":1}\n").find("line 1"), 0u);
+}
+
 }  // namespace
 }  // namespace qv
