@@ -75,6 +75,27 @@ void draw_bezier_controls(const glm::dquat& current, PanelState& state, PanelOut
   }
 }
 
+// Which arc slerp takes on S3: the short one, or with "the long way" the rest of the great circle.
+void draw_slerp_arc(PanelState& state) {
+  InterpolationPanelState& s = state.interpolation;
+  if (ImGui::Checkbox("the long way", &s.setup.long_way)) state.settings_dirty = true;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("slerp on the other arc of the great circle through 1 and 2 on the unit sphere S3:\n"
+                      "the same end rotation, reached by turning 360 deg minus the short turn");
+  const Expected<SlerpPlan> plan = slerp_plan(s.setup);
+  ImGui::PushTextWrapPos(0.0f);
+  if (!plan) {
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "no long way: %s", plan.error().message.c_str());
+  } else {
+    const double turn_deg = 2.0 * plan->theta_rad * 57.29577951308232;
+    ImGui::TextDisabled("%s arc: q1.q2 = %s, theta = %s deg on S3, turns %s deg", plan->long_way ? "long" : "short",
+                        format_number(glm::dot(plan->from, plan->to), NumberKind::unit).c_str(),
+                        format_number(plan->theta_rad * 57.29577951308232, NumberKind::degrees_short).c_str(),
+                        format_number(turn_deg, NumberKind::degrees_short).c_str());
+  }
+  ImGui::PopTextWrapPos();
+}
+
 }  // namespace
 
 const std::array<ImU32, kInterpolationMethodCount>& interpolation_method_colors() {
@@ -200,6 +221,7 @@ void draw_interpolation_panel(const PanelContext& context, PanelState& state, Pa
   if (s.method == InterpolationMethod::euler_lerp && draw_convention_combo(state.convention_index))
     state.settings_dirty = true;
   if (s.method == InterpolationMethod::bezier) draw_bezier_controls(current, state, out);
+  if (s.method == InterpolationMethod::slerp) draw_slerp_arc(state);
   if (s.method == InterpolationMethod::spline) {
     ImGui::Text("middle keys: %d", static_cast<int>(s.setup.middle_keys.size()));
     ImGui::SameLine();

@@ -24,13 +24,25 @@ std::pair<glm::dquat, glm::dquat> bezier_controls(const InterpolationSetup& setu
   return {slerp(setup.from, setup.to, 1.0 / 3.0), slerp(setup.from, setup.to, 2.0 / 3.0)};
 }
 
+Expected<SlerpPlan> slerp_plan(const InterpolationSetup& setup) {
+  if (!setup.long_way) return plan_slerp(setup.from, setup.to, SlerpArc::shortest);
+  // The literal arc to the sign of `to` in the far hemisphere is the long way.
+  const glm::dquat far = glm::dot(setup.from, setup.to) >= 0.0 ? -setup.to : setup.to;
+  return plan_slerp(setup.from, far, SlerpArc::literal);
+}
+
 std::optional<glm::dquat> interpolate(InterpolationMethod method, const InterpolationSetup& setup, double t) {
   if (!std::isfinite(t)) return std::nullopt;
   switch (method) {
     case InterpolationMethod::euler_lerp: return euler_lerp(setup.from, setup.to, setup.convention, t);
     case InterpolationMethod::matrix_lerp: return matrix_lerp_projected(setup.from, setup.to, t);
     case InterpolationMethod::nlerp: return nlerp(setup.from, setup.to, t);
-    case InterpolationMethod::slerp: return slerp(setup.from, setup.to, t);
+    case InterpolationMethod::slerp: {
+      if (!setup.long_way) return slerp(setup.from, setup.to, t);
+      const Expected<SlerpPlan> plan = slerp_plan(setup);
+      if (!plan) return std::nullopt;
+      return slerp_along(*plan, t);
+    }
     case InterpolationMethod::bezier: {
       auto [c1, c2] = bezier_controls(setup);
       return bezier(setup.from, c1, c2, setup.to, t);

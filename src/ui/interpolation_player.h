@@ -10,7 +10,9 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "error/error.h"
 #include "math/euler.h"
+#include "math/interpolation.h"
 
 namespace qv {
 
@@ -28,7 +30,15 @@ struct InterpolationSetup {
   bool controls_set = false;
   glm::dquat control1{1.0, 0.0, 0.0, 0.0}, control2{1.0, 0.0, 0.0, 0.0};  // unit
   EulerConvention convention;                                             // Euler lerp only
+  // slerp only: take the other arc of the great circle through from and to on S3 (the literal arc to
+  // whichever of +-to lies in the far hemisphere): the same end rotation, turned 360 degrees minus the
+  // short turn, about the opposite axis direction. The double cover made visible.
+  bool long_way = false;
 };
+
+// The arc slerp takes for the setup (math/interpolation.h's plan_slerp); an error when there is none
+// (the long way between equal rotations: a whole turn about no axis in particular).
+Expected<SlerpPlan> slerp_plan(const InterpolationSetup& setup);
 
 // The orientation at t (unit). Euler lerp interpolates the angles of `convention`; matrix lerp is the
 // entry-wise lerp projected back onto the rotations, which does not exist where the lerped matrix is

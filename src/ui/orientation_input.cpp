@@ -1,5 +1,6 @@
 #include "ui/orientation_input.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "math/axis_angle.h"
@@ -12,6 +13,7 @@ namespace qv {
 namespace {
 
 constexpr double kRadToDeg = 57.295779513082320876798;
+constexpr const char* kUndefinedAxis = "undefined";
 
 // Writes into `out`, reusing its storage: the panel reformats its fields every frame of a drag.
 void join(const double* values, const NumberKind* kinds, int count, std::string& out) {
@@ -51,6 +53,12 @@ Expected<glm::dquat> parse_orientation_input(OrientationField field, std::string
       std::size_t last = text.rfind(',');
       if (last == std::string_view::npos)
         return fail(ErrorKind::bad_input, "expected 4 comma-separated numbers (axis x, y, z and the angle in degrees)");
+      // The identity's text given back ("undefined, 0"): no axis, so only a whole number of turns.
+      if (text.substr(0, last).find(kUndefinedAxis) != std::string_view::npos) {
+        const std::optional<double> deg = parse_number(text.substr(last + 1));
+        if (deg && std::isfinite(*deg) && std::fmod(*deg, 360.0) == 0.0) return glm::dquat(1.0, 0.0, 0.0, 0.0);
+        return fail(ErrorKind::bad_input, "an angle other than 0 needs an axis");
+      }
       spec = "axis:" + std::string(text.substr(0, last)) + ":" + std::string(text.substr(last + 1));
       break;
     }
@@ -72,6 +80,12 @@ void format_orientation_field(OrientationField field, const glm::dquat& q_in, co
     }
     case OrientationField::axis_angle: {
       AxisAngle aa = quat_to_axis_angle(q);
+      if (!aa.axis_defined) {  // the identity: every axis is as good as any, so none is shown
+        out = kUndefinedAxis;
+        out += ", ";
+        append_number(out, 0.0, NumberKind::degrees);
+        return;
+      }
       double v[4] = {aa.axis.x, aa.axis.y, aa.axis.z, aa.angle_rad * kRadToDeg};
       const NumberKind kinds[4] = {NumberKind::unit, NumberKind::unit, NumberKind::unit, NumberKind::degrees};
       return join(v, kinds, 4, out);

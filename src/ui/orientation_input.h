@@ -4,7 +4,8 @@
 // so the panel refuses exactly what `quatview rotation` refuses (NaN, a zero quaternion or axis, a matrix
 // that is not a rotation).
 //   quaternion       "w, x, y, z"                 normalised
-//   axis_angle       "x, y, z, DEG"               any non-zero axis; degrees
+//   axis_angle       "x, y, z, DEG"               any non-zero axis; degrees ("undefined, 0" for the
+//                                                 identity, whose axis is undefined: it reads back as such)
 //   rotation_vector  "x, y, z"                    radians (its length is the angle)
 //   matrix           "r00, r01, r02, r10, ..."    row-major, acting on column vectors; must be a rotation
 //   euler            "a, b, c"                    degrees, in the panel's convention

@@ -8,9 +8,11 @@
 #include <imgui.h>
 
 #include "math/euler.h"
+#include "math/quaternion.h"
 #include "ui/gimbal_rings.h"
 #include "ui/number_format.h"
 #include "ui/orientation_input.h"
+#include "ui/quaternion_calculator.h"
 
 namespace qv {
 
@@ -33,6 +35,21 @@ bool draw_convention_combo(int& index) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("uppercase: intrinsic (about the turned axes)\nlowercase: extrinsic (about the fixed axes)");
   return changed;
+}
+
+// The double cover, said where it shows: the typed -q is the rotation the fields show as q.
+static void draw_negated_note(const glm::dquat& typed) {
+  const glm::dquat q = -typed;
+  std::string text = "typed -q: the same rotation as q = (";
+  const double c[4] = {q.w, q.x, q.y, q.z};
+  for (int n = 0; n < 4; ++n) {
+    if (n) text += ", ";
+    append_number(text, c[n], NumberKind::unit);
+  }
+  text += "); q and -q are one rotation (the unit quaternions cover the rotations twice)";
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "%s", text.c_str());
+  ImGui::PopTextWrapPos();
 }
 
 float orientation_text_width(float panel_width) {
@@ -62,6 +79,11 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
   // Each field has the panel's whole width (its label above it): wide enough for its worst case
   // (orientation_text_width, checked by a test against number_format's widest numbers).
   ImGui::PushItemWidth(-FLT_MIN);
+  if (s.typed_negated && angle_between(*s.typed_negated, q) > 1e-6) {  // something else moved the model
+    s.typed_negated.reset();
+    s.keep_text[static_cast<int>(OrientationField::quaternion)] = false;
+    s.keep_text[static_cast<int>(OrientationField::spec)] = false;
+  }
   for (const Row& row : rows) {
     ImGui::TextDisabled("%s", row.label);
     int i = static_cast<int>(row.field);
@@ -102,6 +124,13 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
         out.orientation_step = true;
         s.error[i].clear();
         s.keep_text[i] = false;
+        // -q typed: shown as typed (the fields show the w >= 0 sign), with the note below.
+        const bool quaternion_text = row.field == OrientationField::quaternion ||
+                                     (row.field == OrientationField::spec && text.rfind("quat:", 0) == 0);
+        if (quaternion_text && glm::dot(*parsed, canonical(*parsed)) < 0.0) {
+          s.typed_negated = *parsed;
+          s.keep_text[i] = true;
+        }
       } else {
         s.error[i] = parsed.error().message;
         s.keep_text[i] = true;
@@ -137,6 +166,7 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
       ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "refused: %s", s.error[i].c_str());
       ImGui::PopTextWrapPos();
     }
+    if (row.field == OrientationField::quaternion && s.typed_negated) draw_negated_note(*s.typed_negated);
   }
 
   ImGui::PopItemWidth();
@@ -151,6 +181,8 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
     out.orientation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     out.orientation_step = true;
   }
+
+  draw_quaternion_calculator(q, s.calculator, out);
 
   EulerAngles euler = quat_to_euler(q, convention);
   double margin_deg = gimbal_lock_margin_rad(euler.angles_rad.y, convention) * 57.29577951308232;

@@ -88,6 +88,7 @@ std::string format_panel_settings(const PanelState& s, const AxisDemoSettings& a
     line("control2", quat_text(s.interpolation.setup.control2));
   }
   line("compare", std::to_string(static_cast<int>(s.interpolation.compare)));
+  line("long_way", s.interpolation.setup.long_way ? "1" : "0");
   line("t", number_text(s.interpolation.player.t));
   line("rings", s.gimbal.show_rings ? "1" : "0");
   line("gimbal_preset", std::to_string(static_cast<int>(s.gimbal.preset)));
@@ -144,6 +145,12 @@ bool read_panel_setting_line(PanelState& s, AxisDemoSettings& a, std::string_vie
     if (!r) return false;
     (key == "control1" ? s.interpolation.setup.control1 : s.interpolation.setup.control2) = r->rotation;
     s.interpolation.setup.controls_set = true;
+    return true;
+  }
+  if (key == "long_way") {
+    auto v = parse_int(value, 0, 1);
+    if (!v) return false;
+    s.interpolation.setup.long_way = *v == 1;
     return true;
   }
   if (key == "compare") {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "ui/gimbal_presets.h"
 #include "ui/interpolation_player.h"
 #include "ui/panel_layout.h"
+#include "ui/quaternion_calculator.h"
 #include "ui/trackball_lessons.h"
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
@@ -32,6 +34,10 @@ struct OrientationPanelState {
   std::string formatted;                              // scratch for the live text, kept to reuse its storage
   std::array<glm::dquat, kFields> shown{};            // the orientation each field's text was made from
   std::array<std::string, kFields> shown_convention;  // ... and the Euler convention
+  // A typed quaternion with the other sign than the one shown (-q): kept as typed, with a note, while it
+  // is the orientation.
+  std::optional<glm::dquat> typed_negated;
+  QuaternionCalculatorState calculator;
 };
 
 struct GimbalPanelState {

@@ -37,6 +37,32 @@ TEST(OrientationInput, EveryFieldRoundTripsInEveryConvention) {
   }
 }
 
+TEST(OrientationInput, TheIdentitysAxisIsUndefinedAndReadsBack) {
+  const EulerConvention c = *parse_euler_convention("XYZ");
+  const std::string text = format_orientation_field(OrientationField::axis_angle, glm::dquat(1, 0, 0, 0), c);
+  EXPECT_EQ(text.rfind("undefined, 0", 0), 0u) << text;  // not "1, 0, 0, 0": no axis exists
+  const Expected<glm::dquat> back = parse_orientation_input(OrientationField::axis_angle, text, c);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(angle_between(*back, glm::dquat(1, 0, 0, 0)), 0.0);
+  EXPECT_TRUE(parse_orientation_input(OrientationField::axis_angle, "undefined, 720", c).has_value());
+  const Expected<glm::dquat> turn = parse_orientation_input(OrientationField::axis_angle, "undefined, 90", c);
+  ASSERT_FALSE(turn.has_value());
+  EXPECT_NE(turn.error().message.find("needs an axis"), std::string::npos);
+  // Any other rotation keeps its axis.
+  EXPECT_EQ(format_orientation_field(OrientationField::axis_angle, glm::angleAxis(0.5, glm::dvec3(0, 1, 0)), c)
+                .find("undefined"),
+            std::string::npos);
+}
+
+TEST(OrientationInput, ATypedMinusQKeepsItsSign) {
+  // The panel shows -q as typed (with its note): the parse must not flip it to w >= 0.
+  const Expected<glm::dquat> q =
+      parse_orientation_input(OrientationField::quaternion, "-1, 0, 0, 0", *parse_euler_convention("XYZ"));
+  ASSERT_TRUE(q.has_value());
+  EXPECT_EQ(q->w, -1.0);
+  EXPECT_LT(glm::dot(*q, canonical(*q)), 0.0);
+}
+
 void expect_refused(OrientationField f, const std::string& text, const std::string& reason_part) {
   const Expected<glm::dquat> r = parse_orientation_input(f, text, *parse_euler_convention("XYZ"));
   ASSERT_FALSE(r.has_value()) << text;
