@@ -24,7 +24,7 @@ struct PanelSlot {
 
 // What the layout keeps from frame to frame (part of PanelState).
 struct PanelLayoutState {
-  static constexpr int kMaxPanels = 8;
+  static constexpr int kMaxPanels = 9;
   std::array<float, kMaxPanels> wanted_h{};  // each panel's height when open, measured when last drawn open
   int narrow_open = -1;                      // the open tab in the narrow layout
   std::vector<PanelRequest> requests;        // scratch, kept to reuse its storage

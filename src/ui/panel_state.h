@@ -17,6 +17,7 @@
 #include "ui/interpolation_player.h"
 #include "ui/panel_layout.h"
 #include "ui/quaternion_calculator.h"
+#include "ui/quaternion_space_panel.h"
 #include "ui/trackball_lessons.h"
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
@@ -97,6 +98,7 @@ struct PanelState {
   OrientationPanelState orientation;
   GimbalPanelState gimbal;
   InterpolationPanelState interpolation;
+  QuaternionSpaceState quaternion_space;
   AxisPanelState axis;
   BasisPanelState basis;
   DriftPanelState drift;

@@ -11,13 +11,14 @@
 #include "ui/model_panel.h"
 #include "ui/orientation_panel.h"
 #include "ui/panel_layout.h"
+#include "ui/quaternion_space_panel.h"
 #include "ui/recent_files.h"
 #include "ui/trackball_panel.h"
 
 namespace qv {
 namespace {
 
-enum Slot { trackball, orientation, gimbals, interpolation, axis, basis, drift, model };
+enum Slot { trackball, orientation, gimbals, interpolation, quaternion_space, axis, basis, drift, model };
 
 // The axis demo's fields imgui.ini keeps (not the pick's arming).
 bool same_kept(const AxisDemoSettings& a, const AxisDemoSettings& b) {
@@ -32,7 +33,7 @@ const std::vector<PanelSlot>& panel_slots() {
   static const std::vector<PanelSlot> slots = {
       {kPanelTitles[0], PanelSide::left, true},   {kPanelTitles[1], PanelSide::left, true},
       {kPanelTitles[2], PanelSide::right, false}, {kPanelTitles[4], PanelSide::right, false},
-      {kPanelTitles[5], PanelSide::right, false}, {kPanelTitles[7], PanelSide::right, false},
+      {kPanelTitles[8], PanelSide::right, false}, {kPanelTitles[5], PanelSide::right, false}, {kPanelTitles[7], PanelSide::right, false},
       {kPanelTitles[6], PanelSide::right, false}, {kPanelTitles[3], PanelSide::right, false}};
   return slots;
 }
@@ -54,6 +55,7 @@ void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
   context.viewport_aspect = layout.viewport.h > 0.0f ? layout.viewport.w / layout.viewport.h : 1.0f;
   update_interpolation(context, state, out);
   update_gimbal_panel(context, state, out);
+  update_quaternion_space(context, state.quaternion_space, out);
   if (!show) return;
 
   windows.draw_tabs();
@@ -66,6 +68,7 @@ void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
   panel(orientation, [&] { draw_orientation_panel(context, state, out); });
   panel(gimbals, [&] { draw_gimbal_panel(context, state, out); });
   panel(interpolation, [&] { draw_interpolation_panel(context, state, out); });
+  panel(quaternion_space, [&] { draw_quaternion_space_panel(context, state); });
   panel(axis, [&] { draw_axis_panel(context, state.axis, out); });
   panel(basis, [&] { draw_basis_panel(context, state, out); });
   panel(drift, [&] { draw_drift_panel(state.drift); });

@@ -89,7 +89,7 @@ TEST(PanelSettings, BadLinesAreSkippedAndChangeNothing) {
   PanelState before = s;
   AxisDemoSettings a;
   const AxisDemoSettings a_before = a;
-  for (const char* line : {"narrow_tab=8",
+  for (const char* line : {"narrow_tab=9",
                            "narrow_tab=-2",
                            "axis_demo=2",
                            "axis_point=1,nan,0",

@@ -10,6 +10,7 @@
 
 #include "ui/panel_settings_ini.h"
 #include "ui/panels.h"
+#include "ui/plot.h"
 
 namespace qv {
 namespace {
@@ -178,6 +179,53 @@ TEST_F(PanelsFrame, TheEulerDemoDrivesTheOrientationWithTheTypedLerp) {
   EXPECT_TRUE(out.animating);
   EXPECT_LT(glm::length(*out.orientation * glm::vec3(1, 0, 0) - glm::vec3(0, 1, 0)), 1e-6f);
   EXPECT_NEAR(state_.gimbal.angles_deg[2], 90.0, 1e-9);  // the sliders follow (yaw is rpy's third letter)
+}
+
+TEST_F(PanelsFrame, TheBeltTrickDrivesTheOrientationToMinusQAt360Degrees) {
+  frame();
+  open_all();
+  const glm::quat q0 = glm::angleAxis(0.7f, glm::vec3(1, 0, 0));
+  context_.orientation = q0;
+  QuaternionSpaceState& s = state_.quaternion_space;
+  s.belt.start = glm::dquat(q0);
+  s.belt.playing = true;
+  context_.dt_s = 3.0f;  // 120 deg/s: 360 degrees
+  PanelOutput out = frame();
+  ASSERT_TRUE(out.orientation.has_value());
+  EXPECT_TRUE(out.animating);
+  EXPECT_FALSE(out.orientation_step);
+  EXPECT_LT(glm::length(glm::vec4(out.orientation->w + q0.w, out.orientation->x + q0.x, out.orientation->y + q0.y,
+                                  out.orientation->z + q0.z)),
+            1e-5f);  // -q0, not q0: the sign a turn of 360 degrees gives
+  // A drag takes over and leaves its trail.
+  context_.dt_s = 1.0f / 60.0f;
+  context_.trackball_status.dragging = true;
+  for (int k = 0; k < 3; ++k) {
+    context_.orientation = glm::angleAxis(0.1f * k, glm::vec3(0, 1, 0));
+    frame();
+  }
+  EXPECT_FALSE(s.belt.playing);
+  EXPECT_EQ(s.drag_trail.size(), 3u);
+}
+
+TEST_F(PanelsFrame, TheSpeedPlotsLegendFitsTheInterpolationPanelAt1280x800) {
+  // The panel's width at this window size, and the legend's entries as ImGui measures them.
+  for (int i = 0; i < 3; ++i) frame();
+  const ScreenRect panel = state_.panel_layout.layout.panels[3].rect;  // Interpolation
+  ImGui::NewFrame();
+  const ImGuiStyle& style = ImGui::GetStyle();
+  std::vector<float> widths;
+  for (const char* name : {"Euler", "matrix", "nlerp", "slerp", "spline", "Bezier"})
+    widths.push_back(14.0f + ImGui::CalcTextSize(name).x);
+  ImGui::EndFrame();
+  const float available = panel.w - 2.0f * style.WindowPadding.x - style.ScrollbarSize;
+  const std::vector<int> rows = legend_rows(widths, available, style.ItemSpacing.x);
+  float x = 0.0f;
+  for (std::size_t i = 0; i < widths.size(); ++i) {
+    if (i > 0 && rows[i] != rows[i - 1]) x = 0.0f;
+    EXPECT_LE(x + widths[i], available) << i;
+    x += widths[i] + style.ItemSpacing.x;
+  }
 }
 
 TEST_F(PanelsFrame, PanelChoicesGoThroughImGuisIniReaderAndWriter) {
