@@ -128,8 +128,9 @@ void draw_frame_note(PanelState& state, const GimbalPreset& preset) {
     state.settings_dirty = true;
   }
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("while this panel is open the model is shown turned from its own axes (glTF: nose +z, up +y)\n"
-                      "into the lecture's, so roll turns about the nose as on the slide; the orientation is the same");
+    ImGui::SetTooltip(
+        "while this panel is open the model is shown turned from its own axes (glTF: nose +z, up +y)\n"
+        "into the lecture's, so roll turns about the nose as on the slide; the orientation is the same");
   if (!g.lecture_frame)
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.1f, 1.0f),
                        "the model's axes differ from the lecture's: nose +z, up +y, so roll (about y) turns about "
@@ -153,7 +154,8 @@ glm::quat panel_view_tilt(const PanelOutput& out) {
 }
 
 GimbalPreset current_gimbal_preset(const PanelState& state) {
-  return gimbal_preset(state.gimbal.preset, all_euler_conventions()[state.convention_index], state.gimbal.lecture_frame);
+  return gimbal_preset(state.gimbal.preset, all_euler_conventions()[state.convention_index],
+                       state.gimbal.lecture_frame);
 }
 
 glm::vec3 gimbal_pair_offset(bool four, float radius, float viewport_aspect) {

@@ -34,7 +34,7 @@ GimbalPreset gimbal_preset(GimbalPresetKind kind, const EulerConvention& convent
       const NamedEulerConvention* rpy = find_named_euler_convention("rpy");
       GimbalPreset p;
       p.kind = kind;
-      p.title = "aircraft: roll, pitch, yaw (the lecture's)";
+      p.title = "the lecture's rpy";
       p.formula = "R = Rz(yaw) Rx(pitch) Ry(roll): the lecture's R(r, p, y), as rotation convert rpy:r,p,y";
       p.convention = rpy->convention;
       p.ring_names = {"inner", "middle", "outer"};
@@ -52,7 +52,7 @@ GimbalPreset gimbal_preset(GimbalPresetKind kind, const EulerConvention& convent
       p.convention = *parse_euler_convention("ZYX");
       p.angle_names = {"roll", "yaw", "pitch"};
       p.formula =
-          "R = Rz(roll) Ry(yaw) Rx(pitch) on the model's own axes: the outer gimbal rolls about the CM's X (the "
+          "R = Rz(roll) Ry(yaw) Rx(pitch): the outer gimbal rolls about the CM's X (the "
           "nose), the middle yaws about Z (up), the inner pitches about Y (the wings)";
       p.pad_deg = glm::dvec3(270.0, 45.0, 101.0);
       p.frame = AxesFrame::model;

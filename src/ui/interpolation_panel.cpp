@@ -80,8 +80,9 @@ void draw_slerp_arc(PanelState& state) {
   InterpolationPanelState& s = state.interpolation;
   if (ImGui::Checkbox("the long way", &s.setup.long_way)) state.settings_dirty = true;
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("slerp on the other arc of the great circle through 1 and 2 on the unit sphere S3:\n"
-                      "the same end rotation, reached by turning 360 deg minus the short turn");
+    ImGui::SetTooltip(
+        "slerp on the other arc of the great circle through 1 and 2 on the unit sphere S3:\n"
+        "the same end rotation, reached by turning 360 deg minus the short turn");
   const Expected<SlerpPlan> plan = slerp_plan(s.setup);
   ImGui::PushTextWrapPos(0.0f);
   if (!plan) {

@@ -51,8 +51,8 @@ std::pair<glm::dquat, glm::dquat> bezier_controls(const InterpolationSetup& setu
 
 std::optional<glm::dquat> interpolate(InterpolationMethod method, const InterpolationSetup& setup, double t);
 
-// Angular speed in degrees per unit t (the unit `quatview rotation interpolate` prints) at `samples` evenly spaced t in [0, 1] (samples >= 2). Points where
-// the method has no orientation are 0 and listed in *gaps when given.
+// Angular speed in degrees per unit t (the unit `quatview rotation interpolate` prints) at `samples` evenly spaced t in
+// [0, 1] (samples >= 2). Points where the method has no orientation are 0 and listed in *gaps when given.
 std::vector<double> angular_speed_curve(InterpolationMethod method, const InterpolationSetup& setup, int samples,
                                         std::vector<int>* gaps = nullptr);
 

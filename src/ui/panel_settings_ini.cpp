@@ -93,6 +93,7 @@ std::string format_panel_settings(const PanelState& s, const AxisDemoSettings& a
   line("rings", s.gimbal.show_rings ? "1" : "0");
   line("gimbal_preset", std::to_string(static_cast<int>(s.gimbal.preset)));
   line("four_gimbals", s.gimbal.four_gimbals ? "1" : "0");
+  line("lecture_frame", s.gimbal.lecture_frame ? "1" : "0");
   line("demo_from_deg", triple_text(s.gimbal.demo.from_deg));
   line("demo_to_deg", triple_text(s.gimbal.demo.to_deg));
   line("demo_speed_per_s", number_text(s.gimbal.demo.speed_per_s));
@@ -175,6 +176,12 @@ bool read_panel_setting_line(PanelState& s, AxisDemoSettings& a, std::string_vie
     auto v = parse_int(value, 0, kGimbalPresetCount - 1);
     if (!v) return false;
     s.gimbal.preset = static_cast<GimbalPresetKind>(*v);
+    return true;
+  }
+  if (key == "lecture_frame") {
+    auto v = parse_int(value, 0, 1);
+    if (!v) return false;
+    s.gimbal.lecture_frame = *v == 1;
     return true;
   }
   if (key == "four_gimbals") {

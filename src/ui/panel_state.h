@@ -42,9 +42,9 @@ struct OrientationPanelState {
 };
 
 struct GimbalPanelState {
-  bool show_rings = false;  // off by default: the rings crowd the default view
+  bool show_rings = false;                               // off by default: the rings crowd the default view
   GimbalPresetKind preset = GimbalPresetKind::aircraft;  // the lecture's EulerAnglesViz demo
-  bool lecture_frame = true;  // show the model on the lecture's axes (nose y, up z) while the panel is open
+  bool lecture_frame = true;   // show the model on the lecture's axes (nose y, up z) while the panel is open
   bool four_gimbals = false;   // three and four gimbals side by side on the same orientation
   double redundant_rad = 0.0;  // the fourth gimbal's last angle (kept where it is free)
   EulerDemo demo;              // orientations 1 and 2, speed, the player

@@ -33,8 +33,9 @@ const std::vector<PanelSlot>& panel_slots() {
   static const std::vector<PanelSlot> slots = {
       {kPanelTitles[0], PanelSide::left, true},   {kPanelTitles[1], PanelSide::left, true},
       {kPanelTitles[2], PanelSide::right, false}, {kPanelTitles[4], PanelSide::right, false},
-      {kPanelTitles[8], PanelSide::right, false}, {kPanelTitles[5], PanelSide::right, false}, {kPanelTitles[7], PanelSide::right, false},
-      {kPanelTitles[6], PanelSide::right, false}, {kPanelTitles[3], PanelSide::right, false}};
+      {kPanelTitles[8], PanelSide::right, false}, {kPanelTitles[5], PanelSide::right, false},
+      {kPanelTitles[7], PanelSide::right, false}, {kPanelTitles[6], PanelSide::right, false},
+      {kPanelTitles[3], PanelSide::right, false}};
   return slots;
 }
 

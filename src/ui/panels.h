@@ -16,9 +16,9 @@
 namespace qv {
 
 // Window titles (tests and the docs' screenshots name them).
-inline constexpr const char* kPanelTitles[] = {"Trackball",      "Orientation",    "Euler gimbals",
-                                               "Model",          "Interpolation",  "Arbitrary axis",
-                                               "Drift",          "Change of basis", "Quaternion space"};
+inline constexpr const char* kPanelTitles[] = {"Trackball", "Orientation",     "Euler gimbals",
+                                               "Model",     "Interpolation",   "Arbitrary axis",
+                                               "Drift",     "Change of basis", "Quaternion space"};
 
 // Every panel in stacking order (down the left edge, then down the right; the tabs' order when narrow):
 // the order of state.panel_layout.layout.panels.

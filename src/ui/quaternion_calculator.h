@@ -15,13 +15,13 @@
 namespace qv {
 
 struct QuaternionCalculatorState {
-  int operation = 5;                // into quaternion_operations(): mul
+  int operation = 5;                                          // into quaternion_operations(): mul
   std::array<char, 512> operands{{'i', ' ', 'j', ' ', 'k'}};  // the lecture's i j k = -1
-  std::string result;               // the last evaluation's lines, or its refusal
+  std::string result;                                         // the last evaluation's lines, or its refusal
   bool refused = false;
-  bool unit_result = false;         // the result is a rotation: "set as orientation" is offered
+  bool unit_result = false;  // the result is a rotation: "set as orientation" is offered
   glm::dquat value{1.0, 0.0, 0.0, 0.0};
-  std::string evaluated_for;        // the text (operation and operands) `result` was made from
+  std::string evaluated_for;  // the text (operation and operands) `result` was made from
 };
 
 // Splits the operands' text on spaces (and tabs) into tokens.

@@ -60,12 +60,14 @@ void draw_ball(ImDrawList* draw, const Balls& b, bool upper) {
     draw->AddText(b.at(upper, 1.08 * e), axis_colors[a], names[a]);
   }
   const char* title = upper ? "w >= 0" : "w <= 0";
-  draw->AddText(ImVec2(c.x - 0.5f * ImGui::CalcTextSize(title).x, c.y - b.radius - ImGui::GetTextLineHeightWithSpacing()),
-                IM_COL32(200, 200, 210, 255), title);
+  draw->AddText(
+      ImVec2(c.x - 0.5f * ImGui::CalcTextSize(title).x, c.y - b.radius - ImGui::GetTextLineHeightWithSpacing()),
+      IM_COL32(200, 200, 210, 255), title);
 }
 
 void draw_path(ImDrawList* draw, const Balls& b, const std::vector<glm::dquat>& path, ImU32 color, float thickness) {
-  for (const BallSegment& s : ball_segments(path)) draw->AddLine(b.at(s.upper, s.a), b.at(s.upper, s.b), color, thickness);
+  for (const BallSegment& s : ball_segments(path))
+    draw->AddLine(b.at(s.upper, s.a), b.at(s.upper, s.b), color, thickness);
 }
 
 void draw_point(ImDrawList* draw, const Balls& b, const glm::dquat& q, ImU32 color, const char* label) {
@@ -109,13 +111,14 @@ void draw_quaternion_space_panel(const PanelContext& context, PanelState& state)
   QuaternionSpaceState& s = state.quaternion_space;
   const glm::dquat q(context.orientation);
   ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextDisabled("S3 as two balls glued along their surfaces: left w >= 0, right w <= 0, each point drawn at "
-                      "its x, y, z; q and -q are one rotation");
+  ImGui::TextDisabled(
+      "S3 as two balls glued along their surfaces: left w >= 0, right w <= 0, each point drawn at "
+      "its x, y, z; q and -q are one rotation");
   ImGui::PopTextWrapPos();
 
   const float width = ImGui::GetContentRegionAvail().x;
-  const float radius = std::max(20.0f, std::min(0.25f * width - 10.0f, 110.0f));
-  const float height = 2.0f * radius + 2.5f * ImGui::GetTextLineHeightWithSpacing();
+  const float radius = std::max(20.0f, std::min(0.25f * width - 6.0f, 110.0f));
+  const float height = 2.0f * radius + 1.6f * ImGui::GetTextLineHeightWithSpacing();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("s3", ImVec2(width, height));
   ImDrawList* draw = ImGui::GetWindowDrawList();

@@ -19,9 +19,8 @@ const ImVec4 kRightColor(0.45f, 0.9f, 0.5f, 1.0f);
 bool same_settings(const TrackballSettings& a, const TrackballSettings& b) {
   return a.mode == b.mode && a.angle == b.angle && a.surface == b.surface && a.ball == b.ball &&
          a.radius_fraction == b.radius_fraction && a.gain == b.gain && a.spin == b.spin &&
-         a.spin_half_life_s == b.spin_half_life_s && a.max_spin_deg_s == b.max_spin_deg_s &&
-         a.snap_deg == b.snap_deg && a.frame == b.frame && a.snap_duration_s == b.snap_duration_s &&
-         a.skip_back_transform == b.skip_back_transform;
+         a.spin_half_life_s == b.spin_half_life_s && a.max_spin_deg_s == b.max_spin_deg_s && a.snap_deg == b.snap_deg &&
+         a.frame == b.frame && a.snap_duration_s == b.snap_duration_s && a.skip_back_transform == b.skip_back_transform;
 }
 
 std::string quat_text(const glm::quat& q) {
@@ -55,8 +54,9 @@ bool draw_lecture_trackball_button(TrackballSettings& s) {
   const bool clicked = ImGui::Button(in_use ? "lecture's trackball (in use)" : "lecture's trackball");
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("the slide's trackball: the plain sphere z = sqrt(1 - x^2 - y^2), the single angle,\n"
-                      "absolute drags (p1 = the press), no spin, no snapping, gain 1");
+    ImGui::SetTooltip(
+        "the slide's trackball: the plain sphere z = sqrt(1 - x^2 - y^2), the single angle,\n"
+        "absolute drags (p1 = the press), no spin, no snapping, gain 1");
   if (!clicked) return false;
   TrackballSettings l = lecture_trackball_settings();
   l.radius_fraction = s.radius_fraction;  // the ball stays where it is
@@ -97,8 +97,9 @@ bool draw_back_transform_lesson(const PanelContext& context, TrackballSettings& 
   bool changed = ImGui::Checkbox("skip the back-transform (wrong on purpose)", &s.skip_back_transform);
   ImGui::PopStyleColor();
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("the drag axis is born in camera coordinates and must be turned back into world or\n"
-                      "object coordinates; ticked, it is used as it is: the model turns about the wrong axis");
+    ImGui::SetTooltip(
+        "the drag axis is born in camera coordinates and must be turned back into world or\n"
+        "object coordinates; ticked, it is used as it is: the model turns about the wrong axis");
   if (!s.skip_back_transform) return changed;
   ImGui::PushTextWrapPos(0.0f);
   if (s.frame == RotationFrame::world && context.trackball_status.camera_unturned)
@@ -112,9 +113,9 @@ bool draw_back_transform_lesson(const PanelContext& context, TrackballSettings& 
   const glm::quat wrong = context.orientation;
   ImGui::TextColored(kWrongColor, "wrong, in use (red): %s", quat_text(wrong).c_str());
   ImGui::TextColored(kRightColor, "right (green): %s", quat_text(*right).c_str());
-  ImGui::Text("between them: %s deg",
-              format_number(angle_between(glm::dquat(wrong), glm::dquat(*right)) * kRadToDeg, NumberKind::degrees)
-                  .c_str());
+  ImGui::Text(
+      "between them: %s deg",
+      format_number(angle_between(glm::dquat(wrong), glm::dquat(*right)) * kRadToDeg, NumberKind::degrees).c_str());
   ImGui::PopTextWrapPos();
   // The two results side by side, as the four-gimbal comparison places its pair.
   const float radius = context.model.radius > 0.0f ? context.model.radius : 1.0f;

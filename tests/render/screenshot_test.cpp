@@ -171,9 +171,13 @@ TEST(ScreenshotUi, FourGimbalsBesideThreeNearLock) {
 }
 
 // The EulerAnglesViz demo on the aircraft preset at the lecture slide's yaw 136, pitch 19.8, roll 12.8
-// (extrinsic zxy on the model: roll, pitch, yaw), with its orientations 1 and 2 and the rings.
-TEST(ScreenshotUi, EulerAnglesVizDemo) {
-  expect_panels_match("euler_demo.ini", "euler:zxy:12.8,19.8,136", "ui_euler_demo");
+// (rpy:12.8,19.8,136, the slide's R = Rz(yaw) Rx(pitch) Ry(roll)), the model shown in the lecture's
+// frame (nose y, up z), with the slide's orientations 1 and 2 in the Yaw / Pitch / Roll table and the rings.
+TEST(ScreenshotUi, EulerAnglesVizDemo) { expect_panels_match("euler_demo.ini", "rpy:12.8,19.8,136", "ui_euler_demo"); }
+
+// The Quaternion space panel: q and -q on the two balls of S3, every interpolation method's path.
+TEST(ScreenshotUi, QuaternionSpace) {
+  expect_panels_match("quaternion_space.ini", "axis:1,1,0:120", "ui_quaternion_space");
 }
 
 // The three rings 3 degrees from lock, solid and labelled, from the gimbal view: outer and inner yellow.

@@ -1,8 +1,8 @@
 // Tests of ui/gimbal_presets.h: each named angle turns about the axis its name means (checked by which
 // axis it leaves fixed), the aircraft preset is the lecture's R(r, p, y) product as the slide writes it
 // (the slide's slider values turn 139.15 degrees, as `rotation convert rpy:12.8,19.8,136` does), the
-// table is yaw, pitch, roll for every preset, and the Apollo 11 preset builds Rz(roll) Ry(yaw) Rx(pitch) from Collins' pad values,
-// matrices written out by hand here.
+// table is yaw, pitch, roll for every preset, and the Apollo 11 preset builds Rz(roll) Ry(yaw) Rx(pitch) from Collins'
+// pad values, matrices written out by hand here.
 #include "ui/gimbal_presets.h"
 
 #include "ui/euler_demo.h"
@@ -81,8 +81,7 @@ TEST(GimbalPresets, TheSlidesSliderValuesTurn139Point15Degrees) {
   // math (acos((trace - 1) / 2)), is the rotation angle 139.1526408082067 degrees; the old mapping onto
   // the model's axes, Ry(136) Rx(19.8) Rz(12.8), gave 134.77485641192354.
   GimbalPreset p = gimbal_preset(GimbalPresetKind::aircraft, kAny);
-  glm::dvec3 letters =
-      letters_from_named(p, {kLectureSliderYawDeg, kLectureSliderPitchDeg, kLectureSliderRollDeg});
+  glm::dvec3 letters = letters_from_named(p, {kLectureSliderYawDeg, kLectureSliderPitchDeg, kLectureSliderRollDeg});
   EXPECT_EQ(letters, glm::dvec3(12.8, 19.8, 136.0));  // rpy:12.8,19.8,136
   glm::dquat q = euler_degrees_to_quat(letters, p.convention);
   EXPECT_NEAR(angle_between(q, glm::dquat(1, 0, 0, 0)) / kDeg, 139.1526408082067, 1e-9);
@@ -140,7 +139,7 @@ TEST(GimbalPresets, Apollo11HoldsCollinsPadValuesOuterRollMiddleYawInnerPitch) {
 
 TEST(GimbalPresets, ThePlainPresetNamesTheAnglesByPositionAndTheRingsByNesting) {
   GimbalPreset p = gimbal_preset(GimbalPresetKind::convention, *parse_euler_convention("zxy"));
-  EXPECT_EQ(slider_label(p, 0), "1st: z (up)");  // in the lecture's frame
+  EXPECT_EQ(slider_label(p, 0), "1st: z (up)");      // in the lecture's frame
   EXPECT_EQ(std::string(p.ring_names[0]), "inner");  // extrinsic: the first turn is the innermost ring
   EXPECT_EQ(std::string(p.ring_names[2]), "outer");
 }

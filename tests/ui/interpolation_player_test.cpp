@@ -154,16 +154,17 @@ TEST(Interpolation, TheLongWayTurns360MinusTheShortTurnAboutTheOppositeDirection
   // all, so 135 degrees about -z at t = 1/2 (worked by hand), and the same end rotation.
   const double d = 3.14159265358979323846 / 180.0;
   InterpolationSetup s = setup_between({1, 0, 0, 0}, glm::angleAxis(90.0 * d, glm::dvec3(0, 0, 1)));
-  EXPECT_LT(angle_between(*interpolate(InterpolationMethod::slerp, s, 0.5), glm::angleAxis(45.0 * d, glm::dvec3(0, 0, 1))),
-            1e-12);
+  EXPECT_LT(
+      angle_between(*interpolate(InterpolationMethod::slerp, s, 0.5), glm::angleAxis(45.0 * d, glm::dvec3(0, 0, 1))),
+      1e-12);
   s.long_way = true;
   const Expected<SlerpPlan> plan = slerp_plan(s);
   ASSERT_TRUE(plan.has_value());
   EXPECT_TRUE(plan->long_way);
   EXPECT_NEAR(plan->theta_rad / d, 135.0, 1e-9);  // on S3: half of the 270 degrees turned
-  EXPECT_LT(angle_between(*interpolate(InterpolationMethod::slerp, s, 0.5),
-                          glm::angleAxis(135.0 * d, glm::dvec3(0, 0, -1))),
-            1e-12);
+  EXPECT_LT(
+      angle_between(*interpolate(InterpolationMethod::slerp, s, 0.5), glm::angleAxis(135.0 * d, glm::dvec3(0, 0, -1))),
+      1e-12);
   EXPECT_LT(angle_between(*interpolate(InterpolationMethod::slerp, s, 1.0), s.to), 1e-12);
   for (double w : angular_speed_curve(InterpolationMethod::slerp, s, 11)) EXPECT_NEAR(w, 270.0, 1e-3);
   // Between equal rotations there is no long way (a whole turn about no axis in particular).
