@@ -69,7 +69,7 @@ void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
   panel(orientation, [&] { draw_orientation_panel(context, state, out); });
   panel(gimbals, [&] { draw_gimbal_panel(context, state, out); });
   panel(interpolation, [&] { draw_interpolation_panel(context, state, out); });
-  panel(quaternion_space, [&] { draw_quaternion_space_panel(context, state); });
+  panel(quaternion_space, [&] { draw_quaternion_space_panel(context, state, out); });
   panel(axis, [&] { draw_axis_panel(context, state.axis, out); });
   panel(basis, [&] { draw_basis_panel(context, state, out); });
   panel(drift, [&] { draw_drift_panel(state.drift); });

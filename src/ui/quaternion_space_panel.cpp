@@ -107,7 +107,7 @@ void update_quaternion_space(const PanelContext& context, QuaternionSpaceState& 
   }
 }
 
-void draw_quaternion_space_panel(const PanelContext& context, PanelState& state) {
+void draw_quaternion_space_panel(const PanelContext& context, PanelState& state, PanelOutput& out) {
   QuaternionSpaceState& s = state.quaternion_space;
   const glm::dquat q(context.orientation);
   ImGui::PushTextWrapPos(0.0f);
@@ -157,6 +157,7 @@ void draw_quaternion_space_panel(const PanelContext& context, PanelState& state)
       s.belt.start = q;
       s.belt.phi_deg = 0.0;
       s.belt.playing = true;
+      out.animating = true;  // the next frame must come without an event to start the turn
     }
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("turn the model twice about the view's vertical, watching q");

@@ -25,6 +25,6 @@ struct QuaternionSpaceState {
 // Every frame: records the drag's trail and plays the belt trick (which drives the orientation).
 void update_quaternion_space(const PanelContext& context, QuaternionSpaceState& state, PanelOutput& out);
 
-void draw_quaternion_space_panel(const PanelContext& context, PanelState& state);
+void draw_quaternion_space_panel(const PanelContext& context, PanelState& state, PanelOutput& out);
 
 }  // namespace qv
