@@ -104,7 +104,6 @@ void draw_quaternion_calculator(const glm::dquat& current, QuaternionCalculatorS
     ImGui::TextUnformatted(s.result.c_str());
   ImGui::PopTextWrapPos();
   if (s.unit_result) {
-    ImGui::SameLine();
     if (ImGui::SmallButton("set as orientation")) {
       out.orientation = glm::quat(s.value);
       out.orientation_step = true;
