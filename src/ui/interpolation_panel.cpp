@@ -19,6 +19,7 @@ const char* const kShortNames[kInterpolationMethodCount] = {"Euler", "matrix", "
 
 std::string describe(const glm::dquat& q) {
   AxisAngle aa = quat_to_axis_angle(q);
+  if (!aa.axis_defined) return "0 deg, axis undefined";
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s deg about (%s, %s, %s)",
                 format_number(aa.angle_rad * 57.29577951308232, NumberKind::degrees_short).c_str(),

@@ -93,6 +93,15 @@ const char* widest_number(NumberKind kind) {
   return "";
 }
 
+std::string format_tuple(const double* values, int count, NumberKind kind) {
+  std::string out = "(";
+  for (int i = 0; i < count; ++i) {
+    if (i) out += ", ";
+    append_number(out, values[i], kind);
+  }
+  return out + ")";
+}
+
 std::string grouped(std::uint64_t count) {
   std::string digits = std::to_string(count), out;
   for (std::size_t i = 0; i < digits.size(); ++i) {

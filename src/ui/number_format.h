@@ -41,6 +41,9 @@ void append_number(std::string& out, double x, NumberKind kind);
 // digit of proportional fonts; ImGui's default font is monospaced).
 const char* widest_number(NumberKind kind);
 
+// "(a, b, c, d)": `count` values of one kind in parentheses (a quaternion's w, x, y, z, a vector).
+std::string format_tuple(const double* values, int count, NumberKind kind);
+
 // A count with thousands separators: 199998 -> "199,998".
 std::string grouped(std::uint64_t count);
 

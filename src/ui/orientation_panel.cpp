@@ -40,13 +40,9 @@ bool draw_convention_combo(int& index) {
 // The double cover, said where it shows: the typed -q is the rotation the fields show as q.
 static void draw_negated_note(const glm::dquat& typed) {
   const glm::dquat q = -typed;
-  std::string text = "typed -q: the same rotation as q = (";
   const double c[4] = {q.w, q.x, q.y, q.z};
-  for (int n = 0; n < 4; ++n) {
-    if (n) text += ", ";
-    append_number(text, c[n], NumberKind::unit);
-  }
-  text += "); q and -q are one rotation (the unit quaternions cover the rotations twice)";
+  const std::string text = "typed -q: the same rotation as q = " + format_tuple(c, 4, NumberKind::unit) +
+                           "; q and -q are one rotation (the unit quaternions cover the rotations twice)";
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "%s", text.c_str());
   ImGui::PopTextWrapPos();

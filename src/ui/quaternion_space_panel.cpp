@@ -79,13 +79,8 @@ void draw_point(ImDrawList* draw, const Balls& b, const glm::dquat& q, ImU32 col
 }
 
 std::string quat_text(const glm::dquat& q) {
-  std::string t = "(";
   const double c[4] = {q.w, q.x, q.y, q.z};
-  for (int n = 0; n < 4; ++n) {
-    if (n) t += ", ";
-    append_number(t, c[n], NumberKind::fraction);
-  }
-  return t + ")";
+  return format_tuple(c, 4, NumberKind::fraction);
 }
 
 }  // namespace

@@ -24,13 +24,8 @@ bool same_settings(const TrackballSettings& a, const TrackballSettings& b) {
 }
 
 std::string quat_text(const glm::quat& q) {
-  std::string t = "(";
-  const float c[4] = {q.w, q.x, q.y, q.z};
-  for (int i = 0; i < 4; ++i) {
-    if (i) t += ", ";
-    append_number(t, c[i], NumberKind::unit);
-  }
-  return t + ")";
+  const double c[4] = {q.w, q.x, q.y, q.z};
+  return format_tuple(c, 4, NumberKind::unit);
 }
 
 }  // namespace

@@ -163,5 +163,11 @@ TEST_P(FieldWidths, EveryMatrixTablesWorstCellFitsItsColumn) {
 
 INSTANTIATE_TEST_SUITE_P(ContentScale, FieldWidths, ::testing::Values(1.0f, 2.0f));
 
+TEST(NumberFormat, ATupleIsItsNumbersInParentheses) {
+  const double q[4] = {1.0, -0.5, 1e-13, -1e-13};  // tiny values read 0, never -0
+  EXPECT_EQ(format_tuple(q, 4, NumberKind::unit), "(1.000000, -0.500000, 0, 0)");
+  EXPECT_EQ(format_tuple(q, 0, NumberKind::unit), "()");
+}
+
 }  // namespace
 }  // namespace qv
