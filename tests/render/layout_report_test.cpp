@@ -85,7 +85,7 @@ TEST(LayoutReport, TheBallAndThePanelsShareTheWindowAtEverySize) {
     EXPECT_LE(cx + r, view.x + view.w);
     const JsonValue* panels = layout->find("panels");
     ASSERT_TRUE(panels && panels->is_array());
-    EXPECT_EQ(panels->array.size(), 8u);
+    EXPECT_EQ(panels->array.size(), 9u);  // every panel, Quaternion space included
     for (std::size_t i = 0; i < panels->array.size(); ++i) {
       const JsonValue& p = panels->array[i];
       ASSERT_TRUE(p.find("name") && p.find("open"));
