@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "ui/panel_settings_ini.h"
+#include "ui/gimbal_panel.h"
 #include "ui/panels.h"
 #include "ui/plot.h"
 
@@ -226,6 +227,45 @@ TEST_F(PanelsFrame, TheSpeedPlotsLegendFitsTheInterpolationPanelAt1280x800) {
     EXPECT_LE(x + widths[i], available) << i;
     x += widths[i] + style.ItemSpacing.x;
   }
+}
+
+TEST_F(PanelsFrame, TheEulerPanelShowsTheModelInTheLecturesFrameWithZUp) {
+  frame();
+  PanelOutput out = frame();
+  EXPECT_EQ(out.model_frame, glm::quat(1, 0, 0, 0));  // collapsed: the model on its own axes
+  open_all();
+  frame();
+  out = frame();
+  EXPECT_EQ(out.model_frame, lecture_from_model());
+  EXPECT_TRUE(out.lecture_view);
+  EXPECT_GT((panel_view_tilt(out) * glm::vec3(0, 0, 1)).y, 0.9f);  // the lecture's up is up on the screen
+  EXPECT_FALSE(out.orientation.has_value());                       // showing changes no orientation
+  state_.gimbal.lecture_frame = false;
+  out = frame();
+  EXPECT_EQ(out.model_frame, glm::quat(1, 0, 0, 0));
+  state_.gimbal.lecture_frame = true;
+  state_.gimbal.preset = GimbalPresetKind::apollo11;  // on the model's own axes
+  out = frame();
+  EXPECT_EQ(out.model_frame, glm::quat(1, 0, 0, 0));
+}
+
+TEST_F(PanelsFrame, SkippingTheBackTransformShowsTheWrongAndTheRightRotationSideBySide) {
+  frame();
+  open_all();
+  context_.trackball.skip_back_transform = true;
+  context_.trackball.frame = RotationFrame::object;
+  context_.orientation = glm::angleAxis(0.9f, glm::vec3(0, 0, 1));
+  PanelOutput out = frame();
+  EXPECT_TRUE(out.ghosts.empty());  // no drag yet: nothing to compare
+  const glm::quat right = glm::angleAxis(0.9f, glm::vec3(0, 1, 0));
+  context_.trackball_status.reference = right;
+  out = frame();
+  ASSERT_EQ(out.ghosts.size(), 2u);
+  EXPECT_TRUE(out.hide_model);
+  EXPECT_EQ(out.ghosts[0].orientation, context_.orientation);  // the wrong one, in use
+  EXPECT_EQ(out.ghosts[1].orientation, right);
+  EXPECT_NE(out.ghosts[0].offset, out.ghosts[1].offset);
+  EXPECT_FALSE(out.trackball_changed);
 }
 
 TEST_F(PanelsFrame, PanelChoicesGoThroughImGuisIniReaderAndWriter) {
