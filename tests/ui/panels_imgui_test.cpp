@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
-#include "ui/panel_settings_ini.h"
 #include "ui/gimbal_panel.h"
+#include "ui/panel_settings_ini.h"
 #include "ui/panels.h"
 #include "ui/plot.h"
 
