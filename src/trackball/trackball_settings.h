@@ -41,7 +41,17 @@ struct TrackballSettings {
   float snap_deg = 0.0f;          // lock the drag axis to a coordinate axis within this angle; 0 = off
   RotationFrame frame = RotationFrame::world;
   float snap_duration_s = 0.25f;  // the slerp to the nearest canonical orientation; 0 = instant
+  // Teaching, wrong on purpose: the drag axis, born in camera space, is used as if it were already in the
+  // frame's coordinates (the lecture's warning: it must be turned back into world or object coordinates).
+  // In the object frame the model then turns about the wrong axis; the Trackball follows the right one
+  // alongside (Trackball::back_transformed_reference).
+  bool skip_back_transform = false;
 };
+
+// The lecture's (G. Zachmann, "Rotationen", Computer-Graphik I, University of Bremen) trackball: the plain
+// sphere z = sqrt(1 - x² - y²), the single arc angle, absolute drags (its "Variante 1"), no spin, no
+// snapping; the other fields at their defaults.
+TrackballSettings lecture_trackball_settings();
 
 // Nothing when every field is usable, otherwise a bad_input error naming the first bad field and its range.
 Expected<void> validate(const TrackballSettings& settings);
@@ -62,5 +72,13 @@ std::optional<RotationFrame> parse_rotation_frame(std::string_view name);
 inline ArcAngle effective_arc_angle(const TrackballSettings& s) {
   return s.surface == ProjectionSurface::arcball ? ArcAngle::doubled : s.angle;
 }
+
+// The settings as the trackball keeps them: `angle` set to the rule actually used, so STATE.json, a
+// recorded "set" line, the status line and the panel all read the one value (the arcball's is doubled).
+TrackballSettings with_surface_rules(TrackballSettings s);
+
+// The angle rule as the status line, the key's flash and the Trackball panel show it: "single",
+// "doubled", or "doubled (arcball)" when the surface forces it.
+const char* angle_rule_label(const TrackballSettings& s);
 
 }  // namespace qv

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@
 #include "ui/gimbal_presets.h"
 #include "ui/interpolation_player.h"
 #include "ui/panel_layout.h"
+#include "ui/quaternion_calculator.h"
+#include "ui/quaternion_space_panel.h"
+#include "ui/trackball_lessons.h"
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
 
@@ -31,11 +35,16 @@ struct OrientationPanelState {
   std::string formatted;                              // scratch for the live text, kept to reuse its storage
   std::array<glm::dquat, kFields> shown{};            // the orientation each field's text was made from
   std::array<std::string, kFields> shown_convention;  // ... and the Euler convention
+  // A typed quaternion with the other sign than the one shown (-q): kept as typed, with a note, while it
+  // is the orientation.
+  std::optional<glm::dquat> typed_negated;
+  QuaternionCalculatorState calculator;
 };
 
 struct GimbalPanelState {
-  bool show_rings = false;  // off by default: the rings crowd the default view
-  GimbalPresetKind preset = GimbalPresetKind::convention;
+  bool show_rings = false;                               // off by default: the rings crowd the default view
+  GimbalPresetKind preset = GimbalPresetKind::aircraft;  // the lecture's EulerAnglesViz demo
+  bool lecture_frame = true;   // show the model on the lecture's axes (nose y, up z) while the panel is open
   bool four_gimbals = false;   // three and four gimbals side by side on the same orientation
   double redundant_rad = 0.0;  // the fourth gimbal's last angle (kept where it is free)
   EulerDemo demo;              // orientations 1 and 2, speed, the player
@@ -85,9 +94,11 @@ struct ModelPanelState {
 
 struct PanelState {
   int convention_index = 0;  // into all_euler_conventions(); shared by every panel
+  TrackballLessonState trackball_lessons;
   OrientationPanelState orientation;
   GimbalPanelState gimbal;
   InterpolationPanelState interpolation;
+  QuaternionSpaceState quaternion_space;
   AxisPanelState axis;
   BasisPanelState basis;
   DriftPanelState drift;

@@ -176,6 +176,8 @@ void fill_panel_context(Viewer& viewer, float dt_s, PanelContext& c) {
   st.axis_locked = drag.active && drag.axis_locked;
   st.constrained = drag.constrained;
   st.axis_camera = drag.axis_camera;
+  st.reference = tb.back_transformed_reference();
+  st.camera_unturned = viewer.view_tilt() == glm::quat(1.0f, 0.0f, 0.0f, 0.0f) && viewer.camera_state().file_camera < 0;
   c.viewer = &viewer.settings();
 
   ModelInfo& m = c.model;
@@ -293,7 +295,8 @@ void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput
   viewer.ghosts().swap(out.ghosts);  // swap, not move: both buffers stay allocated for the next frames
   viewer.rings().swap(out.rings);
   viewer.set_hide_model(out.hide_model);
-  viewer.set_view_tilt(out.gimbal_view ? gimbal_view_tilt() : glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
+  viewer.set_view_tilt(panel_view_tilt(out));
+  viewer.set_model_frame(out.model_frame);
   if (out.animating) viewer.request_animation_frame();
   if (out.orientation || out.trackball_changed || scene_changed) viewer.mark_dirty();
 }
