@@ -2,7 +2,6 @@
 // The window's recipe, in the order of Dear ImGui's example main: poll, handle, panels, frame, swap.
 // Everything it calls is reachable from tests (Viewer, WindowSession); an event script replays the same
 // Viewer::handle and Viewer::frame.
-#include <filesystem>
 #include <iostream>
 #include <new>
 #include <string>
@@ -12,7 +11,10 @@
 #include "cli/cli.h"
 #include "cli/standard_streams.h"
 #include "cli/window_options.h"
+#include "fileio/atomic_file.h"
+#include "fileio/regular_file.h"
 #include "hosts/imgui_layer.h"
+#include "hosts/settings_file.h"
 #include "hosts/window_session.h"
 #include "platform/glfw_window.h"
 #include "text/printable.h"
@@ -33,7 +35,7 @@ int run_window(int argc, char** argv) {
   }
   const qv::WindowOptions& options = command->options;
   std::string model = options.model.empty() ? qv::bundled_model_path() : options.model;
-  if (!std::filesystem::is_regular_file(model)) {
+  if (!qv::names_regular_file(model)) {  // for the message only: the loader checks again on its descriptor
     if (options.model.empty())
       std::cerr << "quatview: the bundled model " << qv::quoted_printable(model)
                 << " is missing (reinstall quatview, or give a MODEL)\n";
@@ -42,7 +44,8 @@ int run_window(int argc, char** argv) {
                 << " is neither a command nor a model file (see quatview --help)\n";
     return 2;
   }
-  if (const qv::Expected<void> outputs = qv::check_window_outputs(options, model); !outputs) {
+  qv::SettingsFile settings(qv::SettingsFile::default_path(qv::process_environment()));
+  if (const qv::Expected<void> outputs = qv::check_window_outputs(options, model, settings.path()); !outputs) {
     std::cerr << "quatview: " << outputs.error().message << "\n";
     return qv::exit_code_of(outputs.error().kind);
   }
@@ -60,7 +63,7 @@ int run_window(int argc, char** argv) {
   // 2. ImGui
   qv::ImGuiLayer ui;
   const float ui_scale = options.content_scale > 0.0f ? options.content_scale : window->ui_scale();
-  if (const qv::Expected<void> ready = ui.init(window.get(), "imgui.ini", ui_scale); !ready) {
+  if (const qv::Expected<void> ready = ui.init(window.get(), ui_scale); !ready) {
     std::cerr << "quatview: " << ready.error().message << "\n";
     return qv::exit_code_of(ready.error().kind);
   }
@@ -72,8 +75,10 @@ int run_window(int argc, char** argv) {
     return qv::exit_code_of(ready.error().kind);
   }
   viewer.settings().content_scale = ui_scale >= 1.5f ? 2.0f : 1.0f;
-  // The panels' choices are read from imgui.ini by the first NewFrame: register the handler before it.
+  // The settings (imgui.ini in the settings folder) are read before the first NewFrame, through the
+  // panels' handler, so windows and panel choices start as they were left.
   qv::register_panel_settings_handler(&viewer.panel_state(), &viewer.settings().axis_demo);
+  settings.load(std::cerr);
   viewer.open_model(model);  // on a worker thread: the window stays responsive while a big file loads
 
   // Main loop
@@ -88,11 +93,13 @@ int run_window(int argc, char** argv) {
     session.after_frame();
     window->swap_buffers();
     session.end_frame();
+    settings.save_if_wanted(std::cerr);
   }
   int exit_code = session.finish(std::cerr);
 
-  // Cleanup (reverse order), except that ImGui goes first: it writes imgui.ini from the viewer's panel
-  // state as it shuts down. The viewer's GL objects then die with it, before the window's context.
+  // Cleanup (reverse order), except that ImGui goes first, once the settings are saved from it and the
+  // viewer's panel state. The viewer's GL objects then die with it, before the window's context.
+  settings.save(std::cerr);
   ui.shutdown();
   return exit_code;
 }
@@ -101,6 +108,7 @@ int run_window(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   qv::guard_standard_streams();
+  qv::install_write_signal_handling();  // a closed pipe or `ulimit -f` is a failed write (exit 3), not a death
   if (qv::is_subcommand(argc, argv)) return qv::run_cli(argc, argv);
   try {
     return run_window(argc, argv);

@@ -2,6 +2,8 @@
 
 #include <system_error>
 
+#include "fileio/regular_file.h"
+
 namespace qv {
 namespace {
 
@@ -17,9 +19,9 @@ std::filesystem::path bundled_model_path_for(const std::filesystem::path& exe) {
   const fs::path bin = exe.parent_path();
   const fs::path installed = (bin / kDataFromBin / kBundledModel).lexically_normal();
   const fs::path build_tree = bin / "share" / "quatview" / kBundledModel;
-  std::error_code ec;
-  if (fs::is_regular_file(installed, ec)) return installed;
-  if (fs::is_regular_file(build_tree, ec)) return build_tree;
+  // Choosing a candidate only: the loader opens the chosen one and checks it on its descriptor.
+  if (names_regular_file(installed.string())) return installed;
+  if (names_regular_file(build_tree.string())) return build_tree;
   return installed;
 }
 

@@ -4,6 +4,7 @@
 
 #include "cli/arg_parse.h"
 #include "fileio/atomic_file.h"
+#include "fileio/atomic_file_set.h"
 #include "fileio/distinct_files.h"
 #include "hosts/headless_render.h"
 #include "image/png_io.h"
@@ -54,7 +55,8 @@ std::string usage() {
          options_help(render_arguments()) +
          "\n"
          "The picture is at most 16384 pixels per side and 2^26 pixels in all (also for a script's size line).\n"
-         "Outputs are written atomically and must not be the model, the script or each other.\n"
+         "Outputs are written atomically, all or none, and must not be the model, the script, the panels file\n"
+         "or each other.\n"
          "\n"
          "exit status: 0 written, 1 no OpenGL (OSMesa missing), 2 bad arguments or input (a model that fails\n"
          "to load, a malformed script), 3 an output (the PNG, STATE.json or standard output) could not be\n"
@@ -162,6 +164,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   // model into a PNG), and each output must be a regular file or a new one in an existing folder.
   std::vector<NamedFile> inputs{{"the model", a.model}};
   if (!a.script.empty()) inputs.push_back({"--script", a.script});
+  if (!a.panels.empty()) inputs.push_back({"--panels", a.panels});
   std::vector<NamedFile> outputs{{"-o", a.output}};
   if (!a.state_out.empty()) outputs.push_back({"--state-out", a.state_out});
   if (Expected<void> distinct = check_distinct_files(inputs, outputs); !distinct)
@@ -186,7 +189,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   options.file_camera = a.file_camera;
   options.ui = a.ui;
   options.script_path = a.script;
-  options.state_out_path = a.state_out;
+  options.state = !a.state_out.empty();
   options.panels_ini_path = a.panels;
   options.content_scale = a.content_scale;
   const Expected<HeadlessPicture> picture = render_headless(a.model, options);
@@ -196,8 +199,14 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   }
   for (const std::string& warning : picture->warnings)
     err << "quatview render: warning: " << printable(warning, 1024) << "\n";
-  if (Expected<void> written = write_png(a.output, picture->image); !written)
-    return output_error(err, written.error().message);
+  // The PNG and STATE.json are placed together or not at all (fileio/atomic_file_set.h).
+  const Expected<std::string> png = encode_png(picture->image);
+  if (!png) return output_error(err, "cannot write PNG " + quoted_printable(a.output) + ": " + png.error().message);
+  AtomicFileSet files;
+  Expected<void> written = files.add(a.output, *png, "PNG");
+  if (written && !a.state_out.empty()) written = files.add(a.state_out, picture->state_json, "STATE.json");
+  if (written) written = files.commit();
+  if (!written) return output_error(err, written.error().message);
   out << a.output << "\n";
   return 0;
 }

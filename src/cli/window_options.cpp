@@ -90,15 +90,19 @@ Expected<WindowCommand> parse_window_options(const std::vector<std::string>& arg
   return command;
 }
 
-Expected<void> check_window_outputs(const WindowOptions& options, const std::string& model) {
+Expected<void> check_window_outputs(const WindowOptions& options, const std::string& model,
+                                    const std::string& settings_path) {
   std::vector<NamedFile> outputs;
+  if (!settings_path.empty()) outputs.push_back({"the settings file", settings_path});
   if (!options.record_path.empty()) outputs.push_back({"--record", options.record_path});
   if (!options.state_out_path.empty()) outputs.push_back({"--state-out", options.state_out_path});
   if (!options.screenshot_on_exit.empty()) outputs.push_back({"--screenshot-on-exit", options.screenshot_on_exit});
   if (Expected<void> distinct = check_distinct_files({{"the model", model}}, outputs); !distinct) return distinct;
+  // The settings file is checked when it is read and written (a refusal there costs the settings only).
   for (const NamedFile& output : outputs)
-    if (Expected<std::string> target = check_output_path(output.path); !target)
-      return fail_with_prefix(output.role + ": ", target.error());
+    if (output.path != settings_path)
+      if (Expected<std::string> target = check_output_path(output.path); !target)
+        return fail_with_prefix(output.role + ": ", target.error());
   return {};
 }
 

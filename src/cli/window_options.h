@@ -22,8 +22,10 @@ Expected<WindowCommand> parse_window_options(const std::vector<std::string>& arg
 // `quatview --help`.
 std::string window_usage();
 
-// Refuses, before a window opens, an output that is the model or another output (bad_input, exit 2) or
-// that cannot be a regular file (cannot_write, exit 3). The message names the option.
-Expected<void> check_window_outputs(const WindowOptions& options, const std::string& model);
+// Refuses, before a window opens, an output that is the model, the settings file (hosts/settings_file.h,
+// which is read and written too) or another output (bad_input, exit 2), or that cannot be a regular file
+// (cannot_write, exit 3). The message names the option.
+Expected<void> check_window_outputs(const WindowOptions& options, const std::string& model,
+                                    const std::string& settings_path);
 
 }  // namespace qv

@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cerrno>
 #include <climits>
-#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -43,7 +43,9 @@ struct Slot {
 };
 std::array<Slot, k_slots> g_slots;
 std::atomic<bool> g_handlers_installed{false};
-constexpr int k_signals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr int k_cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM};
+// A write past `ulimit -f` and a write into a closed pipe fail with EFBIG and EPIPE instead of killing.
+constexpr int k_ignored_signals[] = {SIGXFSZ, SIGPIPE};
 
 extern "C" void remove_temporaries_and_reraise(int signal_number) {
   for (Slot& slot : g_slots)
@@ -52,23 +54,56 @@ extern "C" void remove_temporaries_and_reraise(int signal_number) {
   std::raise(signal_number);
 }
 
-void install_handlers_once() {
+// Only where nobody else handles the signal: a host with its own handler (or one that ignores it) keeps it.
+bool unhandled(int s) {
+  struct sigaction current {};
+  return ::sigaction(s, nullptr, &current) == 0 && !(current.sa_flags & SA_SIGINFO) && current.sa_handler == SIG_DFL;
+}
+
+std::atomic<unsigned> g_counter{0};
+
+// "cannot write 'x': ..." from check_output_path as "cannot write PNG 'x': ..." when `what` is given.
+Error naming_what(Error error, const std::string& what) {
+  const std::string lead = "cannot write";
+  if (!what.empty() && error.message.compare(0, lead.size(), lead) == 0)
+    error.message = lead + " " + what + error.message.substr(lead.size());
+  return error;
+}
+
+// The new name taken without replacing a file: renameat2 where the filesystem has it, else a hard link.
+int rename_without_replacing(const char* from, const char* to) {
+  if (::renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_NOREPLACE) == 0) return 0;
+  if (errno != EINVAL && errno != ENOSYS) return -1;
+  if (::link(from, to) != 0) return -1;
+  ::unlink(from);
+  return 0;
+}
+
+}  // namespace
+
+void install_write_signal_handling() {
   if (g_handlers_installed.exchange(true)) return;
-  for (int s : k_signals) {
-    struct sigaction current {};
-    // Only where nobody else handles the signal: a host with its own handler keeps it.
-    if (::sigaction(s, nullptr, &current) == 0 && current.sa_handler == SIG_DFL) {
-      struct sigaction action {};
-      action.sa_handler = remove_temporaries_and_reraise;
-      sigemptyset(&action.sa_mask);
-      ::sigaction(s, &action, nullptr);
-    }
+  for (int s : k_ignored_signals)
+    if (unhandled(s)) std::signal(s, SIG_IGN);
+  for (int s : k_cleanup_signals) {
+    if (!unhandled(s)) continue;
+    struct sigaction action {};
+    action.sa_handler = remove_temporaries_and_reraise;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(s, &action, nullptr);
   }
+}
+
+sigset_t cleanup_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int s : k_cleanup_signals) sigaddset(&set, s);
+  return set;
 }
 
 int register_temporary(const std::string& path) {
   if (path.size() >= PATH_MAX) return -1;
-  install_handlers_once();
+  install_write_signal_handling();
   for (int i = 0; i < k_slots; ++i) {
     bool expected = false;
     if (g_slots[i].used.load() || !g_slots[i].used.compare_exchange_strong(expected, true)) continue;
@@ -84,17 +119,19 @@ void unregister_temporary(int slot) {
   if (slot >= 0) g_slots[slot].used.store(false);
 }
 
-std::atomic<unsigned> g_counter{0};
-
-// "cannot write 'x': ..." from check_output_path as "cannot write PNG 'x': ..." when `what` is given.
-Error naming_what(Error error, const std::string& what) {
-  const std::string lead = "cannot write";
-  if (!what.empty() && error.message.compare(0, lead.size(), lead) == 0)
-    error.message = lead + " " + what + error.message.substr(lead.size());
-  return error;
+std::string sibling_temporary_name(const std::string& path, const char* tag) {
+  const std::string folder = folder_of(path);
+  const std::string suffix =
+      "." + std::string(tag) + "-" + std::to_string(::getpid()) + "-" + std::to_string(g_counter.fetch_add(1));
+  std::string name = name_of(path);
+  const std::size_t room = NAME_MAX - 1 - suffix.size();  // 1 for the leading '.'
+  if (name.size() > room) {
+    std::size_t cut = room;
+    while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+    name.resize(cut);
+  }
+  return (folder == "/" ? "" : folder) + "/." + name + suffix;
 }
-
-}  // namespace
 
 Expected<std::string> check_output_path(const std::string& path) {
   const auto refuse = [](const std::string& message) { return fail(ErrorKind::cannot_write, message); };
@@ -131,25 +168,37 @@ AtomicFile::~AtomicFile() { abandon(); }
 void AtomicFile::abandon() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
+  finished_ = false;
   if (!temp_.empty()) ::unlink(temp_.c_str());
   temp_.clear();
   unregister_temporary(slot_);
   slot_ = -1;
 }
 
-Expected<void> AtomicFile::open(const std::string& path, const std::string& what) {
+Expected<void> AtomicFile::give_up(const std::string& why) {
+  abandon();
+  return fail(ErrorKind::cannot_write,
+              cannot_write(path_, why + (name_taken_ ? "" : "; the existing file is unchanged"), what_));
+}
+
+Expected<void> AtomicFile::open(const std::string& path, const std::string& what, ExistingFile existing) {
   abandon();
   path_ = path;
   what_ = what;
+  existing_ = existing;
   write_errno_ = 0;
+  name_taken_ = false;
+  install_write_signal_handling();
+  struct stat taken {};
+  if (existing == ExistingFile::keep && ::lstat(path.c_str(), &taken) == 0) {
+    name_taken_ = true;
+    return fail(ErrorKind::cannot_write, cannot_write(path, "a file of that name exists", what));
+  }
   Expected<std::string> target = check_output_path(path);
   if (!target) return fail(naming_what(std::move(target.error()), what));
   target_ = std::move(*target);
-  const std::string folder = folder_of(target_);
-  const std::string prefix =
-      (folder == "/" ? "" : folder) + "/." + name_of(target_) + ".tmp-" + std::to_string(::getpid()) + "-";
   for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
-    temp_ = prefix + std::to_string(g_counter.fetch_add(1));
+    temp_ = sibling_temporary_name(target_, "tmp");
     // 0666 and the umask, as any new file; an existing target's own permissions are copied below.
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
     if (fd_ < 0 && errno != EEXIST) break;
@@ -157,14 +206,15 @@ Expected<void> AtomicFile::open(const std::string& path, const std::string& what
   if (fd_ < 0) {
     const int why = errno;
     temp_.clear();
-    return fail(ErrorKind::cannot_write, cannot_write(path,
-                                                      std::string("cannot create a temporary file in ") +
-                                                          quoted_printable(folder) + " (" + std::strerror(why) + ")",
-                                                      what));
+    return fail(ErrorKind::cannot_write,
+                cannot_write(path,
+                             std::string("cannot create a temporary file in ") + quoted_printable(folder_of(target_)) +
+                                 " (" + std::strerror(why) + ")",
+                             what));
   }
   slot_ = register_temporary(temp_);
-  struct stat existing {};
-  if (::stat(target_.c_str(), &existing) == 0) ::fchmod(fd_, existing.st_mode & 07777);
+  struct stat existing_info {};
+  if (::stat(target_.c_str(), &existing_info) == 0) ::fchmod(fd_, existing_info.st_mode & 07777);
   return {};
 }
 
@@ -184,12 +234,8 @@ bool AtomicFile::write(const void* data, std::size_t size) {
   return true;
 }
 
-Expected<void> AtomicFile::commit() {
+Expected<void> AtomicFile::finish() {
   if (fd_ < 0) return fail(ErrorKind::cannot_write, cannot_write(path_, "the file was not opened", what_));
-  auto give_up = [&](const std::string& why) {
-    abandon();
-    return fail(ErrorKind::cannot_write, cannot_write(path_, why + "; the existing file is unchanged", what_));
-  };
   if (write_errno_) return give_up(std::strerror(write_errno_));
   if (::fsync(fd_) != 0) return give_up(std::string("fsync failed: ") + std::strerror(errno));
   const int fd = fd_;
@@ -200,9 +246,21 @@ Expected<void> AtomicFile::commit() {
     abandon();
     return fail(naming_what(std::move(target_now.error()), what_));
   }
-  if (::rename(temp_.c_str(), target_.c_str()) != 0)
-    return give_up(std::string("rename failed: ") + std::strerror(errno));
+  finished_ = true;
+  return {};
+}
+
+Expected<void> AtomicFile::place() {
+  if (!finished_) return fail(ErrorKind::cannot_write, cannot_write(path_, "the file was not finished", what_));
+  const bool keep = existing_ == ExistingFile::keep;
+  if ((keep ? rename_without_replacing(temp_.c_str(), target_.c_str()) : ::rename(temp_.c_str(), target_.c_str())) !=
+      0) {
+    const int why = errno;
+    name_taken_ = keep && why == EEXIST;
+    return give_up(name_taken_ ? "a file of that name appeared" : std::string("rename failed: ") + std::strerror(why));
+  }
   temp_.clear();
+  finished_ = false;
   unregister_temporary(slot_);
   slot_ = -1;
   // The rename is durable only once the folder is on disk too.
@@ -212,6 +270,11 @@ Expected<void> AtomicFile::commit() {
     ::close(folder);
   }
   return {};
+}
+
+Expected<void> AtomicFile::commit() {
+  if (Expected<void> finished = finish(); !finished) return finished;
+  return place();
 }
 
 Expected<void> write_file_atomically(const std::string& path, std::string_view bytes, const std::string& what) {

@@ -39,6 +39,42 @@ Expected<int> open_regular_file(const std::string& path, struct stat* info) {
   return fd;
 }
 
+Expected<std::string> read_bounded_file(const std::string& path, std::uint64_t max_bytes) {
+  struct stat info {};
+  const Expected<int> opened = open_regular_file(path, &info);
+  if (!opened) return fail(opened.error());
+  const int fd = *opened;
+  const std::string too_large = "is larger than " + std::to_string(max_bytes) + " bytes";
+  if (static_cast<std::uint64_t>(info.st_size) > max_bytes) {
+    ::close(fd);
+    return fail(ErrorKind::bad_input, too_large);
+  }
+  std::string bytes;
+  char chunk[64 * 1024];
+  while (true) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int why = errno;
+      ::close(fd);
+      return fail(ErrorKind::bad_input, std::string("read failed: ") + std::strerror(why));
+    }
+    if (n == 0) break;
+    if (bytes.size() + static_cast<std::size_t>(n) > max_bytes) {
+      ::close(fd);
+      return fail(ErrorKind::bad_input, too_large);
+    }
+    bytes.append(chunk, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return bytes;
+}
+
+bool names_regular_file(const std::string& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+}
+
 long long read_fully(int fd, void* data, unsigned long long size) {
   unsigned long long done = 0;
   auto* bytes = static_cast<unsigned char*>(data);

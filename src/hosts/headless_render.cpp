@@ -2,13 +2,12 @@
 
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <future>
 #include <memory>
 
 #include <imgui.h>
 
+#include "fileio/regular_file.h"
 #include "hosts/imgui_layer.h"
 #include "hosts/layout_report.h"
 #include "platform/osmesa_context.h"
@@ -18,6 +17,7 @@
 #include "scripts/event_script.h"
 #include "scripts/script_replay.h"
 #include "scripts/state_json.h"
+#include "text/printable.h"
 #include "ui/panel_settings_ini.h"
 #include "viewer/viewer.h"
 #include "viewer/viewer_panels.h"
@@ -25,19 +25,13 @@
 namespace qv {
 namespace {
 
-constexpr std::size_t kMaxIniBytes = 1 << 20;
+constexpr std::uint64_t kMaxIniBytes = 1 << 20;
 
-// The whole of a regular file of at most kMaxIniBytes (a FIFO or a device is refused, never waited on).
+// The whole panels file, opened once and checked on its descriptor (a FIFO or a device is refused, never
+// waited on), at most kMaxIniBytes.
 Expected<std::string> read_panels_ini(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return fail(ErrorKind::bad_input, path + ": not a readable file (--panels takes an imgui.ini)");
-  std::ifstream in(path, std::ios::binary);
-  std::string text(kMaxIniBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) return fail(ErrorKind::bad_input, path + ": cannot read the panels file");
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxIniBytes) return fail(ErrorKind::bad_input, path + ": the panels file is larger than 1 MiB");
+  Expected<std::string> text = read_bounded_file(path, kMaxIniBytes);
+  if (!text) return fail(ErrorKind::bad_input, "--panels " + quoted_printable(path) + ": " + text.error().message);
   return text;
 }
 
@@ -138,7 +132,7 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   }
   ImGuiLayer ui;
   if (options.ui) {
-    if (Expected<void> ready = ui.init(nullptr, "", scale); !ready) return fail(ready.error());
+    if (Expected<void> ready = ui.init(nullptr, scale); !ready) return fail(ready.error());
   }
   if (options.ui && !panels_ini.empty()) {
     // Before the first frame, as the window's imgui.ini is: windows take their saved state when created.
@@ -165,13 +159,7 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   // STATE.json after the frames: the ball is the one of the viewport the panels left.
   if (options.ui) result.layout = viewer->panel_state().panel_layout.layout;
   const LayoutReport layout = layout_report(*viewer);
-  if (!options.state_out_path.empty()) {
-    if (const Expected<void> written = write_trackball_state_file(options.state_out_path, viewer->trackball(), t_s,
-                                                                  options.ui ? &layout : nullptr);
-        !written) {
-      return fail(written.error());  // cannot_write: exit 3, as the other outputs
-    }
-  }
+  if (options.state) result.state_json = trackball_state_json(viewer->trackball(), t_s, options.ui ? &layout : nullptr);
 
   // One pass: copy OSMesa's rows (bottom to top, GL's order) into the image top row first, instead of a
   // filled image, a memcpy and flip_rows, three passes over 4 MB at 1024x1024.

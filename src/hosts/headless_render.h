@@ -25,9 +25,9 @@ struct HeadlessOptions {
   bool flat_shading = false;  // the flat teaching shading instead of the metallic-roughness PBR
   // The window's interactive frame at its coarsest (viewer/frame_quality.h) instead of the still one.
   bool interactive_frame = false;
-  int file_camera = -1;        // look through the model file's camera of this index (-1: the framing)
-  std::string script_path;     // event script to replay first (JSON Lines)
-  std::string state_out_path;  // STATE.json to write after the replay
+  int file_camera = -1;     // look through the model file's camera of this index (-1: the framing)
+  std::string script_path;  // event script to replay first (JSON Lines)
+  bool state = false;       // make STATE.json's text after the replay (HeadlessPicture::state_json)
   // With ui: an imgui.ini to start from (which panels are open, the panel choices kept there), read
   // only; the pictures of a panel's sections are made this way.
   std::string panels_ini_path;
@@ -39,10 +39,12 @@ struct HeadlessPicture {
   std::vector<std::string> warnings;
   std::string renderer;  // GL_RENDERER | GL_VERSION
   ViewLayout layout;     // with ui: where the panels, the status line and the 3D viewport were
+  // With HeadlessOptions::state: STATE.json's text, for the caller to write together with the picture.
+  std::string state_json;
 };
 
 // The picture, or an error whose kind is the exit code: no_display (no OpenGL, a GL error while drawing),
-// bad_input (the model, the script, the panels file), cannot_write (STATE.json).
+// bad_input (the model, the script, the panels file). Nothing is written here.
 Expected<HeadlessPicture> render_headless(const std::string& model_path, const HeadlessOptions& options);
 
 }  // namespace qv

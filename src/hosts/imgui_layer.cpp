@@ -10,7 +10,7 @@ namespace qv {
 
 bool imgui_headless_available() { return QUATVIEW_IMGUI_GL3_FROM_SOURCE != 0; }
 
-Expected<void> ImGuiLayer::init(GlfwWindow* window, const std::string& ini_path, float content_scale) {
+Expected<void> ImGuiLayer::init(GlfwWindow* window, float content_scale) {
   if (!window && !imgui_headless_available()) {
     return fail(ErrorKind::no_display,
                 "this build has no headless ImGui renderer (imgui_impl_opengl3.cpp from libimgui-dev was "
@@ -19,8 +19,7 @@ Expected<void> ImGuiLayer::init(GlfwWindow* window, const std::string& ini_path,
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  ini_path_ = ini_path;
-  io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
+  io.IniFilename = nullptr;  // no file of ImGui's own: a planted link or FIFO must not reach it
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 4.0f;
   ImGui::GetStyle().ItemSpacing.y = 3.0f;  // the left column's two panels fit 800 units of height

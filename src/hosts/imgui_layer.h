@@ -23,10 +23,10 @@ class ImGuiLayer {
   ~ImGuiLayer() { shutdown(); }
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
-  // window: GLFW input and clipboard; nullptr for headless. ini_path: layout file ("" = none, headless).
-  // content_scale (HiDPI, 1 or 2): the font is rasterised at 13 px times it and the style's sizes scale.
-  // no_display when it fails.
-  Expected<void> init(GlfwWindow* window, const std::string& ini_path, float content_scale = 1.0f);
+  // window: GLFW input and clipboard; nullptr for headless. ImGui keeps no ini file of its own
+  // (io.IniFilename is null): the window's settings go through settings_file.h. content_scale (HiDPI, 1 or 2): the font
+  // is rasterised at 13 px times it and the style's sizes scale. no_display when it fails.
+  Expected<void> init(GlfwWindow* window, float content_scale = 1.0f);
   void shutdown();
   bool ready() const { return ready_; }
 
@@ -60,7 +60,6 @@ class ImGuiLayer {
   PanelCache cache_;
   std::vector<PixelRect> everything_;
   bool has_platform_ = false;
-  std::string ini_path_;
 };
 
 // Whether this build can draw panels headless (the ImGui OpenGL3 backend source was found at build time).

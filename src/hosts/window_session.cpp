@@ -4,27 +4,30 @@
 
 #include <algorithm>
 #include <ctime>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
-#include "fileio/atomic_file.h"
+#include "fileio/atomic_file_set.h"
+#include "fileio/desktop_folders.h"
+#include "fileio/new_file.h"
 #include "hosts/layout_report.h"
 #include "image/png_io.h"
 #include "render/gl_errors.h"
 #include "render/read_pixels.h"
 #include "scripts/state_json.h"
-#include "ui/panel_settings_ini.h"
+#include "text/printable.h"
+#include "ui/model_panel.h"
 #include "viewer/viewer_panels.h"
 
 namespace qv {
 namespace {
 
-std::string timestamped_name(const char* prefix, const char* extension = ".png") {
+// "quatview-20261221-141503": the stem of a screenshot's or a recording's name (new_file.h adds -2, -3, ...
+// within the same second).
+std::string timestamped_stem() {
   std::time_t now = std::time(nullptr);
   char buf[64];
   std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return std::string(prefix) + buf + extension;
+  return std::string("quatview-") + buf;
 }
 
 }  // namespace
@@ -46,6 +49,7 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
   viewer_.set_still_samples(kWindowStillSamples);
   viewer_.set_builds_levels(true);
   viewer_.settings().interactive_frames = options_.interactive_frames;
+  viewer_.panel_state().model.default_output_folder = default_pictures_folder(process_environment());
   if (!options_.record_path.empty())
     recorder_.start(window_.window_size(), viewer_.trackball().settings(), viewer_.settings().ball_follows_model,
                     window_.time_s());
@@ -119,7 +123,7 @@ void WindowSession::after_view() {
   requests_ = viewer_.take_requests();
   if (requests_.screenshot && !requests_.screenshot_with_panels) {
     viewer_.repaint_all(window_.framebuffer_size());  // the last frame's panels go too
-    save_screenshot(timestamped_name("quatview-"));
+    save_screenshot();
   }
 }
 
@@ -127,8 +131,9 @@ void WindowSession::after_frame() {
   const double now = window_.time_s();
   kept_check_.before_swap(window_.framebuffer_size());
   if (requests_.toggle_recording) toggle_recording(now);
-  if (requests_.screenshot && requests_.screenshot_with_panels) save_screenshot(timestamped_name("quatview-"));
-  if (quitting_ && !options_.screenshot_on_exit.empty()) save_screenshot(options_.screenshot_on_exit);
+  if (requests_.screenshot && requests_.screenshot_with_panels) save_screenshot();
+  // The last frame, written at exit together with the recording and STATE.json.
+  if (quitting_ && !options_.screenshot_on_exit.empty()) exit_picture_ = read_window_pixels();
   if (viewer_.model_path() != title_model_ && viewer_.has_model()) {
     title_model_ = viewer_.model_path();
     window_.set_title("quatview - " + title_model_);
@@ -184,56 +189,71 @@ void WindowSession::end_frame() {
 }
 
 void WindowSession::toggle_recording(double now) {
+  // --record names the session's one recording, from the first event to the exit: F9 neither ends it
+  // nor starts a second one beside it.
+  if (!options_.record_path.empty()) {
+    viewer_.set_status("recording the whole session to " + printable(options_.record_path, 200) +
+                       " (--record); it is written at exit");
+    return;
+  }
   if (!recorder_.recording()) {
     recorder_.start(window_.window_size(), viewer_.trackball().settings(), viewer_.settings().ball_follows_model, now);
     viewer_.set_status("recording events (F9 stops)");
     return;
   }
   EventScript script = recorder_.stop(now);
-  const std::string path = std::filesystem::absolute(timestamped_name("quatview-", ".jsonl")).string();
-  const Expected<void> written = write_file_atomically(path, format_event_script(script), "the recording");
-  viewer_.set_status(written ? "recorded " + std::to_string(script.events.size()) + " events to " + path
+  const Expected<std::string> written =
+      write_new_file(output_folder_in_use(viewer_.panel_state().model), timestamped_stem(), ".jsonl",
+                     format_event_script(script), "the recording");
+  viewer_.set_status(written ? "recorded " + std::to_string(script.events.size()) + " events to " + *written
                              : written.error().message);
 }
 
-void WindowSession::save_screenshot(const std::string& name) {
-  const std::string path = std::filesystem::absolute(name).string();
+Image WindowSession::read_window_pixels() const {
   const glm::ivec2 size = window_.framebuffer_size();
   Image image;
   image.width = size.x;
   image.height = size.y;
   read_framebuffer_rgba(size.x, size.y, image.rgba);
-  if (image.rgba.empty())
+  return image;
+}
+
+void WindowSession::save_screenshot() {
+  const Image image = read_window_pixels();
+  if (image.rgba.empty()) {
     viewer_.set_status("screenshot skipped: the window has no pixels (minimised?)");
-  else if (const Expected<void> written = write_png(path, image))
-    viewer_.set_status("saved " + path);
-  else
-    viewer_.set_status(written.error().message);
+    return;
+  }
+  Expected<std::string> written = encode_png(image);
+  if (written)
+    written = write_new_file(output_folder_in_use(viewer_.panel_state().model), timestamped_stem(), ".png", *written,
+                             "the screenshot");
+  viewer_.set_status(written ? "saved " + *written : written.error().message);
 }
 
 int WindowSession::finish(std::ostream& err) {
   const double now = window_.time_s();
-  int code = 0;
-  if (!options_.record_path.empty() && recorder_.recording()) {
-    EventScript script = recorder_.stop(now);
-    if (Expected<void> written =
-            write_file_atomically(options_.record_path, format_event_script(script), "the recording");
-        !written) {
-      err << "quatview: " << written.error().message << "\n";
-      code = exit_code_of(written.error().kind);
-    }
+  // The outputs the command line named are placed together, or none of them (atomic_file_set.h).
+  AtomicFileSet files;
+  Expected<void> written;
+  if (!options_.record_path.empty() && recorder_.recording())
+    written = files.add(options_.record_path, format_event_script(recorder_.stop(now)), "the recording");
+  if (written && !options_.state_out_path.empty()) {
+    const LayoutReport layout = layout_report(viewer_);
+    const FrameReport frames = stats_.report();
+    written = files.add(options_.state_out_path, trackball_state_json(viewer_.trackball(), now, &layout, &frames),
+                        "STATE.json");
   }
-  const LayoutReport layout = layout_report(viewer_);
-  const FrameReport frames = stats_.report();
-  if (!options_.state_out_path.empty()) {
-    if (const Expected<void> written =
-            write_trackball_state_file(options_.state_out_path, viewer_.trackball(), now, &layout, &frames);
-        !written) {
-      err << "quatview: " << written.error().message << "\n";
-      code = exit_code_of(written.error().kind);
-    }
+  if (written && !options_.screenshot_on_exit.empty()) {
+    const Expected<std::string> png = encode_png(exit_picture_);
+    written = png ? files.add(options_.screenshot_on_exit, *png, "PNG")
+                  : fail(ErrorKind::cannot_write, "cannot write PNG " + quoted_printable(options_.screenshot_on_exit) +
+                                                      ": " + png.error().message);
   }
-  return code;
+  if (written) written = files.commit();
+  if (written) return 0;
+  err << "quatview: " << printable(written.error().message, 1024) << "\n";
+  return exit_code_of(written.error().kind);
 }
 
 }  // namespace qv

@@ -13,6 +13,7 @@
 #include "hosts/frame_stats.h"
 #include "hosts/imgui_layer.h"
 #include "hosts/kept_buffer_check.h"
+#include "image/image.h"
 #include "input/input_event.h"
 #include "platform/glfw_window.h"
 #include "scripts/script_recorder.h"
@@ -24,7 +25,8 @@ namespace qv {
 struct WindowOptions {
   std::string model;  // empty: the bundled model
   glm::ivec2 size{1280, 800};
-  std::string record_path;         // --record: the whole session as an event script, written at exit
+  std::string record_path;         // --record: the whole session as an event script, written at exit (F9 then
+                                   // records nothing else)
   std::string state_out_path;      // --state-out: STATE.json at exit (as `quatview render --state-out`)
   double exit_after_s = 0.0;       // > 0: quit after this long (tests)
   std::string screenshot_on_exit;  // write the last frame here when quitting (tests)
@@ -58,12 +60,15 @@ class WindowSession {
   void after_frame();
   // After the swap: the frame-time readout and quitting.
   void end_frame();
-  // At exit: the recording and STATE.json. Returns the process's exit code.
+  // At exit: the recording, STATE.json and the exit picture, placed together or not at all. Returns the
+  // process's exit code.
   int finish(std::ostream& err);
 
  private:
   void toggle_recording(double now);
-  void save_screenshot(const std::string& path);
+  // F12: the window's pixels as a PNG under a new name in the Model panel's folder.
+  void save_screenshot();
+  Image read_window_pixels() const;
 
   const WindowOptions& options_;
   GlfwWindow& window_;
@@ -93,6 +98,7 @@ class WindowSession {
   double last_frame_s_ = -1.0;  // host time of the last drawn frame; < 0 before the first
   std::string title_model_;
   HostRequests requests_;
+  Image exit_picture_;  // the frame drawn as the window quit, for --screenshot-on-exit
 };
 
 }  // namespace qv

@@ -46,35 +46,26 @@ std::string stb_reason() {
   return reason ? reason : "unknown decoder error";
 }
 
-struct FileSink {
-  AtomicFile* file = nullptr;
-  bool ok = true;
-};
-
-void write_to_file(void* context, void* data, int size) {
-  auto* sink = static_cast<FileSink*>(context);
-  if (size > 0 && !sink->file->write(data, static_cast<std::size_t>(size))) sink->ok = false;
-}
-
 #if QUATVIEW_HAVE_ZLIB
-void put_u32_be(std::vector<unsigned char>& out, std::uint32_t v) {
-  const unsigned char b[4] = {static_cast<unsigned char>(v >> 24), static_cast<unsigned char>(v >> 16),
-                              static_cast<unsigned char>(v >> 8), static_cast<unsigned char>(v)};
-  out.insert(out.end(), b, b + 4);
+void put_u32_be(std::string& out, std::uint32_t v) {
+  const char b[4] = {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                     static_cast<char>(v)};
+  out.append(b, 4);
 }
 
 // Appends the chunk's length, type, data and CRC (of type and data, as the PNG specification says).
-void put_chunk(std::vector<unsigned char>& out, const char type[4], const unsigned char* data, std::size_t size) {
+void put_chunk(std::string& out, const char type[4], const unsigned char* data, std::size_t size) {
   put_u32_be(out, static_cast<std::uint32_t>(size));
   const std::size_t start = out.size();
-  out.insert(out.end(), type, type + 4);
-  if (size) out.insert(out.end(), data, data + size);
-  put_u32_be(out, static_cast<std::uint32_t>(crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start))));
+  out.append(type, 4);
+  if (size) out.append(reinterpret_cast<const char*>(data), size);
+  put_u32_be(out, static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(out.data() + start),
+                                                   static_cast<uInt>(out.size() - start))));
 }
 
 // The whole PNG file: 8-bit RGBA, no interlace, every row with filter 0 (none), one IDAT chunk. Rows are
 // fed to deflate straight from the image, so nothing is copied. False when zlib fails (out of memory).
-bool encode_png_zlib(const Image& image, std::vector<unsigned char>* png) {
+bool encode_png_zlib(const Image& image, std::string* png) {
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 4;
   z_stream z{};
   if (deflateInit(&z, 2) != Z_OK) return false;  // level 2: see the file comment
@@ -107,22 +98,29 @@ bool encode_png_zlib(const Image& image, std::vector<unsigned char>* png) {
   header[9] = 6;  // colour type: RGBA
   png->clear();
   png->reserve(sizeof(png_signature) + 25 + idat_size + 12 + sizeof(png_iend_chunk));
-  png->insert(png->end(), png_signature, png_signature + sizeof(png_signature));
+  png->append(reinterpret_cast<const char*>(png_signature), sizeof(png_signature));
   put_chunk(*png, "IHDR", header, sizeof(header));
   put_chunk(*png, "IDAT", idat.data(), idat_size);
-  png->insert(png->end(), png_iend_chunk, png_iend_chunk + sizeof(png_iend_chunk));
+  png->append(reinterpret_cast<const char*>(png_iend_chunk), sizeof(png_iend_chunk));
   return true;
+}
+#else
+void append_bytes(void* context, void* data, int size) {
+  if (size > 0) static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
 }
 #endif
 
-// Encodes `image` and hands the bytes to sink.
-bool encode_png(const Image& image, FileSink* sink) {
+}  // namespace
+
+Expected<std::string> encode_png(const Image& image) {
+  if (!is_valid(image)) {
+    return fail(ErrorKind::cannot_write, "invalid image (" + std::to_string(image.width) + "x" +
+                                             std::to_string(image.height) + " with " +
+                                             std::to_string(image.rgba.size()) + " bytes, expected width*height*4)");
+  }
+  std::string png;
 #if QUATVIEW_HAVE_ZLIB
-  std::vector<unsigned char> png;
-  if (!encode_png_zlib(image, &png)) return false;
-  // At most 16384 x 16384 x 4 bytes plus deflate's small overhead: well within int.
-  write_to_file(sink, png.data(), static_cast<int>(png.size()));
-  return true;
+  if (!encode_png_zlib(image, &png)) return fail(ErrorKind::cannot_write, "encoding failed (out of memory?)");
 #else
   // stb's defaults (level 8, five row filters tried per row) cost ~100 ms at 1024x1024; filter 0 with
   // level 5 (stb raises anything lower to 5) halves that, files within ~5 %. They are stb globals.
@@ -132,34 +130,17 @@ bool encode_png(const Image& image, FileSink* sink) {
     return true;
   }();
   (void)once;
-  return stbi_write_png_to_func(write_to_file, sink, image.width, image.height, 4, image.rgba.data(),
-                                image.width * 4) != 0;
+  if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+    return fail(ErrorKind::cannot_write, "encoding failed (out of memory?)");
 #endif
+  return png;
 }
 
-}  // namespace
-
 Expected<void> write_png(const std::string& path, const Image& image) {
-  if (!is_valid(image)) {
-    return fail(ErrorKind::cannot_write, "cannot write PNG " + quoted(path) + ": invalid image (" +
-                                             std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                             " with " + std::to_string(image.rgba.size()) +
-                                             " bytes, expected width*height*4)");
-  }
+  const Expected<std::string> png = encode_png(image);
+  if (!png) return fail(ErrorKind::cannot_write, "cannot write PNG " + quoted(path) + ": " + png.error().message);
   // Atomic: a failed or interrupted write leaves the old file as it was (see fileio/atomic_file.h).
-  AtomicFile file;
-  if (Expected<void> opened = file.open(path, "PNG"); !opened) {
-    return fail(opened.error());
-  }
-  FileSink sink;
-  sink.file = &file;
-  if (!encode_png(image, &sink)) {  // the destructor removes the temporary
-    return fail(ErrorKind::cannot_write, "cannot write PNG " + quoted(path) + ": encoding failed (out of memory?)");
-  }
-  if (Expected<void> committed = file.commit(); !committed) {
-    return fail(committed.error());
-  }
-  return {};
+  return write_file_atomically(path, *png, "PNG");
 }
 
 Expected<Image> read_png(const std::string& path) {

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
+
+#include "fileio/regular_file.h"
 
 namespace qv {
 namespace {
@@ -14,8 +14,8 @@ constexpr const char* kTunable = "glibc.malloc.hugetlb";
 
 // argv of this process, from /proc (empty when /proc is not mounted).
 std::vector<std::string> own_arguments() {
-  std::ifstream in("/proc/self/cmdline", std::ios::binary);
-  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const Expected<std::string> read = read_bounded_file("/proc/self/cmdline", 1 << 20);
+  const std::string raw = read ? *read : std::string();
   std::vector<std::string> args;
   std::size_t start = 0;
   while (start < raw.size()) {

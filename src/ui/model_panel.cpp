@@ -3,9 +3,12 @@
 #include "ui/number_format.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 #include <imgui.h>
+#include <imgui_internal.h>  // GetActiveID: the folder field shows the folder unless it is being edited
 
 namespace qv {
 
@@ -102,6 +105,45 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     }
   }
   ImGui::TextDisabled("or drop a file on the window");
+
+  // The folder is shown as it is unless the field is being edited; Enter applies what was typed.
+  ImGui::Separator();
+  ImGui::TextUnformatted("F12 / F9 save to");
+  const std::string& folder = output_folder_in_use(s);
+  const ImGuiID field_id = ImGui::GetID("##output_folder");
+  if (ImGui::GetActiveID() != field_id)
+    std::snprintf(s.output_field.data(), s.output_field.size(), "%s", folder.c_str());
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::InputText("##output_folder", s.output_field.data(), s.output_field.size(),
+                       ImGuiInputTextFlags_EnterReturnsTrue)) {
+    const char* home = std::getenv("HOME");
+    const std::string chosen = typed_folder(s.output_field.data(), home ? home : "");
+    s.output_folder = chosen == s.default_output_folder ? std::string() : chosen;
+    out.output_folder_changed = true;
+    out.status = "screenshots and recordings go to " + output_folder_in_use(s);
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "%s\n\nScreenshots (F12) and recordings (F9) are written here, made as needed,\n"
+        "each under a new name. Type a folder and press Enter; empty: %s",
+        folder.c_str(), s.default_output_folder.c_str());
+}
+
+const std::string& output_folder_in_use(const ModelPanelState& state) {
+  return state.output_folder.empty() ? state.default_output_folder : state.output_folder;
+}
+
+std::string typed_folder(const std::string& text, const std::string& home) {
+  const std::size_t first = text.find_first_not_of(" \t"), last = text.find_last_not_of(" \t");
+  if (first == std::string::npos) return {};
+  std::string folder = text.substr(first, last - first + 1);
+  if (!home.empty() && (folder == "~" || folder.compare(0, 2, "~/") == 0)) folder = home + folder.substr(1);
+  std::error_code error;
+  std::filesystem::path path = std::filesystem::absolute(folder, error);
+  if (error) return {};
+  std::string normal = path.lexically_normal().string();
+  while (normal.size() > 1 && normal.back() == '/') normal.pop_back();
+  return normal;
 }
 
 }  // namespace qv

@@ -81,8 +81,9 @@ struct PanelOutput {
   bool undo = false, redo = false, reset = false, snap = false;
   std::optional<std::string> open_path;  // open this model
   bool reload = false;
-  std::optional<int> camera;  // look through ModelInfo::cameras[*camera], -1 the framing
-  std::string status;         // a notice for the status line (e.g. "copied ...")
+  std::optional<int> camera;           // look through ModelInfo::cameras[*camera], -1 the framing
+  std::string status;                  // a notice for the status line (e.g. "copied ...")
+  bool output_folder_changed = false;  // ModelPanelState::output_folder was chosen (imgui.ini keeps it)
 
   // Drawn this frame in the scene.
   std::vector<WorldSegment> lines;
@@ -98,6 +99,7 @@ struct PanelOutput {
     orientation.reset();
     orientation_step = false;
     trackball_changed = undo = redo = reset = snap = reload = hide_model = animating = gimbal_view = false;
+    output_folder_changed = false;
     open_path.reset();
     camera.reset();
     status.clear();

@@ -103,6 +103,7 @@ std::string format_panel_settings(const PanelState& s, const AxisDemoSettings& a
   // Oldest first, so that reading them back with add_recent_file rebuilds the same order.
   for (auto it = s.model.recent.rbegin(); it != s.model.recent.rend(); ++it) line("recent", *it);
   line("narrow_tab", std::to_string(s.panel_layout.narrow_open));
+  if (!s.model.output_folder.empty()) line("output_folder", s.model.output_folder);
   line("axis_demo", a.enabled ? "1" : "0");
   line("axis_point", triple_text(glm::dvec3(a.point)));
   line("axis_direction", triple_text(glm::dvec3(a.direction)));
@@ -238,8 +239,13 @@ bool read_panel_setting_line(PanelState& s, AxisDemoSettings& a, std::string_vie
     a.shader_form = static_cast<AxisShaderForm>(*v);
     return true;
   }
+  if (key == "output_folder") {
+    if (value.empty() || value.front() != '/') return false;
+    s.model.output_folder = std::string(value);
+    return true;
+  }
   if (key == "recent") {
-    if (value.empty()) return false;
+    if (value.empty() || value.front() != '/') return false;  // a relative entry would open another file elsewhere
     add_recent_file(s.model.recent, std::string(value));
     s.model.last_added.clear();
     return true;

@@ -1,9 +1,10 @@
 // panel_settings_ini.h: the panel choices kept between runs, in imgui.ini beside ImGui's window layout,
 // as one "[quatview][Panels]" entry of key=value lines: the Euler convention, the interpolation method,
-// orientations 1 and 2, the comparison mode, the gimbal rings toggle, preset,
-// four-gimbal mode and animation triples, the drift settings, the recent files, the narrow layout's open
-// tab and the Arbitrary axis demo (on or off, pivot point, direction, angle, animation, shader form; the
-// window moves the pivot to the centre of each model it opens, `render --ui --panels` keeps it).
+// orientations 1 and 2, the comparison mode, the gimbal rings toggle, preset, four-gimbal mode and
+// animation triples, the drift settings, the recent files (absolute), the F12/F9 folder when one was
+// chosen, the narrow layout's open tab and the Arbitrary axis demo (on or off, pivot point, direction,
+// angle, animation, shader form; the window moves the pivot to the centre of each model it opens,
+// `render --ui --panels` keeps it).
 // Unknown keys and bad values are skipped (an old or hand-edited file never breaks the viewer).
 #pragma once
 

@@ -79,8 +79,14 @@ struct DriftPanelState {
 
 struct ModelPanelState {
   std::array<char, 1024> path{};    // the "open" field
-  std::vector<std::string> recent;  // newest first
+  std::vector<std::string> recent;  // newest first, absolute
   std::string last_added;           // the path last put on the recent list
+  // Where F12 screenshots and F9 recordings go (absolute): the folder chosen in the panel (kept in
+  // imgui.ini), or when none is, the default the host found (fileio/desktop_folders.h); see
+  // output_folder_in_use (model_panel.h).
+  std::string output_folder;
+  std::string default_output_folder;
+  std::array<char, 1024> output_field{};  // the folder field's text; shows the folder unless being edited
 };
 
 struct PanelState {

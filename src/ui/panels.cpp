@@ -39,7 +39,7 @@ const std::vector<PanelSlot>& panel_slots() {
 
 void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
   if (!context.model.path.empty() && context.model.path != state.model.last_added) {
-    add_recent_file(state.model.recent, context.model.path);
+    add_recent_file(state.model.recent, absolute_file_path(context.model.path));
     state.model.last_added = context.model.path;
     state.settings_dirty = true;
   }
@@ -70,6 +70,7 @@ void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
   panel(basis, [&] { draw_basis_panel(context, state, out); });
   panel(drift, [&] { draw_drift_panel(state.drift); });
   panel(model, [&] { draw_model_panel(context, state.model, out); });
+  if (out.output_folder_changed) state.settings_dirty = true;
 
   const AxisDemoSettings& demo = context.viewer->axis_demo;
   if (!same_kept(demo, state.saved_axis_demo) || state.panel_layout.narrow_open != state.saved_narrow_open) {

@@ -170,7 +170,7 @@ class FrameScene {
       viewer_.set_frame_quality(quality->interactive ? viewer_.interactive_quality().coarsest() : *quality);
     }
     viewer_.settings().show_panels = panels;
-    if (const qv::Expected<void> ready = ui_.init(host().window ? host().window.get() : nullptr, ""); !ready) {
+    if (const qv::Expected<void> ready = ui_.init(host().window ? host().window.get() : nullptr); !ready) {
       error_ = ready.error().message;
       return;
     }

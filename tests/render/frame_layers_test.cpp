@@ -104,7 +104,7 @@ TEST_F(FrameLayers, AnUnchangedSceneIsShownAgainWithoutDrawingTheModel) {
 
 TEST_F(FrameLayers, RepaintingOnlyWhatChangedEndsInTheFullPicture) {
   ImGuiLayer ui;
-  ASSERT_TRUE(ui.init(nullptr, "", 1.0f).has_value());
+  ASSERT_TRUE(ui.init(nullptr, 1.0f).has_value());
   viewer_.set_model(make_aircraft(), "aircraft", {}, {});
   // The panels settle over a few frames; then a drag over the view, a hover over the panels and a
   // toggle, each frame repainting only what it changed.
@@ -134,7 +134,7 @@ TEST_F(FrameLayers, RepaintingOnlyWhatChangedEndsInTheFullPicture) {
 
 TEST_F(FrameLayers, CachedPanelsLookLikePanelsDrawnStraight) {
   ImGuiLayer ui;
-  ASSERT_TRUE(ui.init(nullptr, "", 1.0f).has_value());
+  ASSERT_TRUE(ui.init(nullptr, 1.0f).has_value());
   viewer_.set_model(make_aircraft(), "aircraft", {}, {});
   for (int i = 0; i < 4; ++i) frame(0.1 * i, false, &ui);
   const std::vector<std::uint8_t> cached = pixels();

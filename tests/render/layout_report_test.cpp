@@ -2,9 +2,6 @@
 // are (window pixels, origin top-left), and the trackball's ball is the viewport's: at every size from
 // 640x480 to 2560x1440 and at content scale 2, the ball sits inside the viewport, no panel covers it or
 // another panel, and nothing leaves the window. A window too small for the panels is the view alone.
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -31,24 +28,16 @@ bool overlap(const Rect& a, const Rect& b) {
 }
 
 JsonValue render_state(glm::ivec2 size, float scale, std::vector<std::string>* warnings = nullptr) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("qv_layout_" + std::to_string(size.x) + "x" + std::to_string(size.y) +
-                                                 "_" + std::to_string(int(scale)) + ".json"))
-          .string();
   HeadlessOptions options;
   options.ui = true;
   options.size = size;
   options.size_given = true;
   options.content_scale = scale;
-  options.state_out_path = path;
+  options.state = true;
   const Expected<HeadlessPicture> result = render_headless(QUATVIEW_BUNDLED_MODEL, options);
   EXPECT_TRUE(result.has_value()) << (result ? "" : result.error().message);
   if (warnings && result) *warnings = result->warnings;
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::filesystem::remove(path);
-  const Expected<JsonValue> parsed = parse_json(text.str());
+  const Expected<JsonValue> parsed = parse_json(result ? result->state_json : "");
   EXPECT_TRUE(parsed.has_value()) << (parsed ? "" : parsed.error().message);
   return parsed ? *parsed : JsonValue{};
 }

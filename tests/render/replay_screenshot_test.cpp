@@ -1,8 +1,5 @@
 // Event-script replays (`quatview render MODEL --script S.jsonl --state-out STATE.json`) of the bundled
 // aircraft against goldens, and what STATE.json says about them.
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -22,8 +19,7 @@ JsonValue replay(const std::string& script, const std::string& golden) {
   HeadlessOptions options;
   options.flat_shading = true;  // the goldens keep the teaching shading they were made with
   options.script_path = kScripts + "/" + script + ".jsonl";
-  std::filesystem::create_directories(test_output_dir());
-  options.state_out_path = test_output_dir() + "/" + script + "_state.json";
+  options.state = true;
   const Expected<HeadlessPicture> result = render_headless(kBundled, options);
   if (!result) {
     ADD_FAILURE() << result.error().message;
@@ -32,10 +28,7 @@ JsonValue replay(const std::string& script, const std::string& golden) {
   EXPECT_EQ(result->image.width, 400);  // the script's size line sets the picture
   EXPECT_EQ(result->image.height, 300);
   EXPECT_TRUE(matches_golden(result->image, kGoldens + "/" + golden + ".png", result->renderer));
-  std::ifstream in(options.state_out_path);
-  std::stringstream text;
-  text << in.rdbuf();
-  Expected<JsonValue> state = parse_json(text.str());
+  Expected<JsonValue> state = parse_json(result->state_json);
   EXPECT_TRUE(state.has_value()) << state.error().message;
   return state.has_value() ? *state : JsonValue{};
 }

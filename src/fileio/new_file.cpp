@@ -1,0 +1,27 @@
+#include "fileio/new_file.h"
+
+#include "fileio/atomic_file.h"
+#include "fileio/desktop_folders.h"
+
+namespace qv {
+
+Expected<std::string> write_new_file(const std::string& folder, const std::string& stem, const std::string& extension,
+                                     std::string_view bytes, const std::string& what) {
+  if (Expected<void> made = make_folders(folder, 0777); !made) return fail(made.error());
+  constexpr int k_max_tries = 10000;
+  for (int n = 1; n <= k_max_tries; ++n) {
+    const std::string path = folder + "/" + stem + (n > 1 ? "-" + std::to_string(n) : "") + extension;
+    AtomicFile file;
+    Expected<void> written = file.open(path, what, ExistingFile::keep);
+    if (written) {
+      file.write(bytes.data(), bytes.size());
+      written = file.commit();
+    }
+    if (written) return path;
+    if (!file.name_taken()) return fail(written.error());
+  }
+  return fail(ErrorKind::cannot_write, "cannot write " + what + ": " + std::to_string(k_max_tries) + " files named " +
+                                           stem + "-N" + extension + " exist already");
+}
+
+}  // namespace qv
