@@ -120,7 +120,6 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     const std::string chosen = typed_folder(s.output_field.data(), home ? home : "");
     s.output_folder = chosen == s.default_output_folder ? std::string() : chosen;
     out.output_folder_changed = true;
-    out.status = "screenshots and recordings go to " + output_folder_in_use(s);
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(

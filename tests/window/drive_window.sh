@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # drive_window.sh QUATVIEW MODEL OUTDIR SCENARIO [DX DY [ARGS...]]: runs the viewer in a fresh Xvfb, in
-# OUTDIR with a fresh imgui.ini (the default panel layout, nothing kept from an earlier run), with
+# OUTDIR, with XDG_CONFIG_HOME=OUTDIR/config (a fresh imgui.ini: the default panel layout, nothing kept
+# from an earlier run, and the user's own settings never touched; QUATVIEW_KEEP_CONFIG=1 keeps a config
+# the test prepared) whose user-dirs.dirs names OUTDIR/pictures as the pictures folder (F12 and F9 write
+# to OUTDIR/pictures/quatview), with
 # --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png and any
 # further ARGS; drives it with xdotool as SCENARIO says, and quits it with Ctrl+Q. OUTDIR/exit_code holds
 # the viewer's exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario
@@ -10,6 +13,9 @@
 #   drag_flee    the same, then move far away right after the release (must change nothing)
 #   escape       drag, then Esc twice with no drag in progress (must not quit)
 #   type_euler   click the Orientation panel's Euler field, type 10, 20, 30 and Enter (xdotool's quick tap)
+#   screenshots  over the view: F9 (with --record: ends nothing), O, then F12, F12 and Shift+F12, O, 0.3 s apart
+#                (three new files; the overlay toggled off and on, recorded)
+#   output_folder  click at (DX, DY) (the Model panel's F12/F9 folder field), type OUTDIR/chosen, Enter, F12
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
 #                1 s after the release (the window's pixels, taken with ImageMagick's import)
@@ -25,7 +31,14 @@ mkdir -p "$out"
 absolute() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
 quatview=$(absolute "$quatview") model=$(absolute "$model") out=$(absolute "$out")
 rm -f "$out"/record.jsonl "$out"/state.json "$out"/window.png "$out"/held.png "$out"/rest.png "$out"/exit_code \
-  "$out"/notes "$out"/stderr "$out"/imgui.ini
+  "$out"/notes "$out"/stderr
+rm -rf "$out"/pictures
+if [ "${QUATVIEW_KEEP_CONFIG:-}" != 1 ]; then rm -rf "$out"/config; fi
+mkdir -p "$out"/config
+if [ ! -e "$out"/config/user-dirs.dirs ]; then
+  printf 'XDG_PICTURES_DIR="%s/pictures"\n' "$out" > "$out"/config/user-dirs.dirs
+fi
+export XDG_CONFIG_HOME="$out/config"
 cd "$out"
 # --exit-after is only a safety net: Ctrl+Q quits once the scenario is done.
 "$quatview" "$model" --size 1280x800 --exit-after 60 --record "$out/record.jsonl" --state-out "$out/state.json" \
@@ -93,6 +106,24 @@ case "$scenario" in
     xdotool type --window "$wid" "10, 20, 30"
     xdotool key --window "$wid" Return
     ;;
+  screenshots)
+    xdotool mousemove --window "$wid" 640 400
+    for key in F9 o F12 F12 shift+F12 o; do
+      xdotool key --window "$wid" "$key"
+      sleep 0.3
+    done
+    ;;
+  output_folder)
+    xdotool mousemove --window "$wid" "$dx" "$dy" click 1
+    sleep 0.3
+    xdotool key --window "$wid" ctrl+a
+    xdotool type --window "$wid" "$out/chosen"
+    xdotool key --window "$wid" Return
+    sleep 0.3
+    xdotool mousemove --window "$wid" 640 400
+    sleep 0.2
+    xdotool key --window "$wid" F12
+    ;;
   path)
     drag_path
     sleep 0.8  # held still: the still frame is due 0.1 s after the last move
@@ -104,6 +135,8 @@ esac
 sleep 1
 if [ "$scenario" = path ]; then screenshot "$out/rest.png"; fi
 echo "title: $(xdotool getwindowname "$wid")" >> "$out/notes"
+# The settings go to the configuration folder, never to the folder the viewer runs in.
+if [ -e "$out/imgui.ini" ]; then echo "imgui.ini in the current folder" >> "$out/notes"; fi
 xdotool key --window "$wid" ctrl+q
 status=0
 wait "$pid" || status=$?

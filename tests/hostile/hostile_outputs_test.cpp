@@ -1,0 +1,197 @@
+// hostile_outputs_test.cpp: every output of every command in one table, each driven through the same
+// checks, so that an output added to a command without its row is the only way to skip them:
+//   - an output that is one of the command's inputs (the model, --script, --panels) is refused (exit 2)
+//     and the input kept;
+//   - an output that is a FIFO, a directory or a link to a device is refused (exit 3, at once) and left;
+//   - a write that fails (`ulimit -f 0`) leaves the file that was there as it was, and no temporary;
+//   - a 250-character name (legal: NAME_MAX is 255) is written.
+// The window's outputs are checked before a window opens; its writes run under Xvfb (xvfb-run), each with
+// its own XDG_CONFIG_HOME, so the user's settings are never touched. The settings file (imgui.ini in
+// $XDG_CONFIG_HOME/quatview) is an output too: it may not be an input, and a refused one costs the
+// settings only (exit 0, the file left as it was).
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "run_process.h"
+#include "temp_folder.h"
+
+namespace qv {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string k_bin = QUATVIEW_BINARY;
+const std::string k_model = QUATVIEW_BUNDLED_MODEL;
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// One output of one command. In `arguments`, OUT is the output's path, MODEL, SCRIPT and PANELS the
+// inputs' (all shell-quoted when substituted; no test path holds these words); `extension` is what the command wants the name to end in.
+struct OutputKind {
+  const char* name;
+  const char* arguments;
+  const char* extension;
+  bool window;    // the viewer: its writes need a display (xvfb-run)
+  bool settings;  // the settings file: OUT is $XDG_CONFIG_HOME/quatview/imgui.ini, not an argument
+};
+
+const OutputKind k_outputs[] = {
+    {"render -o", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OUT", ".png", false, false},
+    {"render --state-out", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OTHER --state-out OUT",
+     ".json", false, false},
+    {"generate -o", "generate aircraft -o OUT", ".glb", false, false},
+    {"window --record", "MODEL --exit-after 1 --record OUT", ".jsonl", true, false},
+    {"window --state-out", "MODEL --exit-after 1 --state-out OUT", ".json", true, false},
+    {"window --screenshot-on-exit", "MODEL --exit-after 1 --screenshot-on-exit OUT", ".png", true, false},
+    {"window settings file", "MODEL --exit-after 1", ".ini", true, true},
+};
+
+class HostileOutputs : public ::testing::Test {
+ protected:
+  TempFolder folder_;
+  std::string file(const std::string& name) const { return folder_.file(name); }
+  std::string config() const { return file("config"); }
+  std::string settings_file() const { return config() + "/quatview/imgui.ini"; }
+
+  void SetUp() override {
+    fs::copy_file(k_model, file("model.glb"));
+    write_text(file("events.jsonl"), "{\"t\":0,\"event\":\"frame\"}\n");
+    write_text(file("panels.ini"), "[Window][Model]\nCollapsed=0\n");
+    fs::create_directories(config() + "/quatview");
+  }
+
+  // The command line of `kind` writing to `out`, with the inputs at `model`, `script`, `panels`.
+  std::string command(const OutputKind& kind, const std::string& out, const std::string& model,
+                      const std::string& script, const std::string& panels, const std::string& limit = "") const {
+    std::string arguments = kind.arguments;
+    const std::pair<std::string, std::string> values[] = {{"OUT", shell_quote(out)},
+                                                          {"MODEL", shell_quote(model)},
+                                                          {"SCRIPT", shell_quote(script)},
+                                                          {"PANELS", shell_quote(panels)},
+                                                          {"OTHER", shell_quote(file("other.png"))}};
+    for (const auto& [key, value] : values)
+      for (std::size_t at = arguments.find(key); at != std::string::npos; at = arguments.find(key, at + value.size()))
+        arguments.replace(at, key.size(), value);
+    const std::string run = limit + "exec " + shell_quote(k_bin) + " " + arguments;
+    const std::string env = "XDG_CONFIG_HOME=" + shell_quote(config()) + " ";
+    if (!kind.window) return env + run;
+    return env + "exec xvfb-run -a -s '-screen 0 1280x1024x24' sh -c " + shell_quote(run);
+  }
+  std::string command(const OutputKind& kind, const std::string& out, const std::string& limit = "") const {
+    return command(kind, out, file("model.glb"), file("events.jsonl"), file("panels.ini"), limit);
+  }
+
+  // The output file of a run: the argument, or for the settings file its fixed place.
+  std::string target(const OutputKind& kind, const std::string& name) const {
+    return kind.settings ? settings_file() : file(name + kind.extension);
+  }
+
+  std::set<std::string> temporaries() const {
+    std::set<std::string> found;
+    for (const auto& entry : fs::recursive_directory_iterator(folder_.path()))
+      if (contains(entry.path().filename().string(), ".tmp-")) found.insert(entry.path().string());
+    return found;
+  }
+};
+
+TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
+  for (const OutputKind& kind : k_outputs) {
+    for (const std::string input : {"MODEL", "SCRIPT", "PANELS"}) {
+      if (!contains(kind.arguments, input)) continue;
+      // The input is a copy of the model (refused before anything is read); for the settings file, the
+      // model is opened from the settings file's place.
+      std::string name = "input-" + input;
+      std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+      const std::string path = kind.settings ? settings_file() : file(name);
+      fs::copy_file(k_model, path, fs::copy_options::overwrite_existing);
+      const auto given = [&](const char* role, const std::string& usual) { return input == role ? path : usual; };
+      const std::string line = command(kind, path, given("MODEL", file("model.glb")),
+                                       given("SCRIPT", file("events.jsonl")), given("PANELS", file("panels.ini")));
+      const std::string before = file_sha256(path);
+      const ProcessRun r = run_process(line, 30);
+      EXPECT_EQ(r.exit_code, 2) << kind.name << " = " << input << "\n" << r.output;
+      EXPECT_TRUE(contains(r.output, "same file as")) << kind.name << " = " << input << "\n" << r.output;
+      EXPECT_EQ(file_sha256(path), before) << kind.name << " = " << input;
+    }
+  }
+  // The settings file may not be another output either.
+  const ProcessRun r = run_process(command(k_outputs[4], settings_file()), 30);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "same file as the settings file")) << r.output;
+}
+
+TEST_F(HostileOutputs, OutputsThatAreNotRegularFilesAreRefusedAndLeft) {
+  for (const OutputKind& kind : k_outputs) {
+    for (const std::string shape : {"fifo", "folder", "device link"}) {
+      const std::string path = target(kind, "odd-" + shape);
+      fs::remove_all(path);
+      if (shape == "fifo") {
+        ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+      } else if (shape == "folder") {
+        fs::create_directory(path);
+      } else {
+        fs::create_symlink("/dev/null", path);
+      }
+      const ProcessRun r = run_process(command(kind, path), 30);
+      EXPECT_FALSE(r.timed_out) << kind.name << ", " << shape;
+      // A command's output: refused, exit 3. The settings file: the session goes on without settings.
+      EXPECT_EQ(r.exit_code, kind.settings ? 0 : 3) << kind.name << ", " << shape << "\n" << r.output;
+      EXPECT_TRUE(contains(r.output, "not a regular file") || contains(r.output, "is a directory"))
+          << kind.name << ", " << shape << "\n"
+          << r.output;
+      struct stat info {};
+      ASSERT_EQ(::lstat(path.c_str(), &info), 0) << kind.name << ", " << shape;
+      const bool kept = shape == "fifo" ? S_ISFIFO(info.st_mode) : shape == "folder" ? S_ISDIR(info.st_mode) : S_ISLNK(info.st_mode);
+      EXPECT_TRUE(kept) << kind.name << ": the " << shape << " was replaced";
+      fs::remove_all(path);
+    }
+  }
+  struct stat info {};
+  ASSERT_EQ(::stat("/dev/null", &info), 0);
+  EXPECT_TRUE(S_ISCHR(info.st_mode)) << "/dev/null was replaced";
+}
+
+TEST_F(HostileOutputs, AFailedWriteLeavesTheOldFileAndNoTemporary) {
+  for (const OutputKind& kind : k_outputs) {
+    const std::string path = target(kind, "kept");
+    write_text(path, "the old file\n");
+    // No file may grow at all (SIGXFSZ, which the shell leaves at its default, is ignored by quatview).
+    const ProcessRun r = run_process(command(kind, path, "ulimit -f 0; "), 60);
+    EXPECT_FALSE(r.timed_out) << kind.name;
+    EXPECT_EQ(r.signal, 0) << kind.name << "\n" << r.output;
+    EXPECT_EQ(r.exit_code, kind.settings ? 0 : 3) << kind.name << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "File too large")) << kind.name << "\n" << r.output;
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "the old file") << kind.name;
+    EXPECT_TRUE(temporaries().empty()) << kind.name << ": " << *temporaries().begin();
+    fs::remove(path);
+  }
+}
+
+TEST_F(HostileOutputs, ALongLegalNameIsWritten) {
+  for (const OutputKind& kind : k_outputs) {
+    if (kind.settings) continue;  // its name is fixed
+    const std::string name = std::string(250 - std::string(kind.extension).size(), 'n') + kind.extension;
+    const ProcessRun r = run_process(command(kind, file(name)), 60);
+    EXPECT_EQ(r.exit_code, 0) << kind.name << "\n" << r.output;
+    EXPECT_TRUE(fs::is_regular_file(file(name))) << kind.name;
+    EXPECT_GT(fs::file_size(file(name)), 0u) << kind.name;
+    fs::remove(file(name));
+  }
+}
+
+}  // namespace
+}  // namespace qv
