@@ -18,7 +18,7 @@ const ArgumentSpec& window_arguments() {
       {{"--size", "", 1, "WxH", "window size in window units (default 1280x800)"},
        {"--record", "", 1, "FILE.jsonl",
         "record the session as an event script from the first event, written at exit\n"
-        "(`quatview render MODEL --script FILE.jsonl` replays it)"},
+        "(`quatview render MODEL --script FILE.jsonl` replays it; F9 then records nothing else)"},
        {"--state-out", "", 1, "STATE.json", "write the final state at exit, as `quatview render --state-out` does"},
        {"--content-scale", "", 1, "S", "text and panels at content scale 1 or 2 (default: the monitor's)"},
        {"--interactive-frames", "", 1, "on|off",
@@ -40,6 +40,10 @@ std::string window_usage() {
          "Opens MODEL (.gltf or .glb; default: the bundled aircraft) in a window. Drag with the left button to\n"
          "rotate, right or middle button to pan, wheel to zoom; H lists every key. Drop a file to open it.\n"
          "Ctrl+Q or the window's close button quits.\n"
+         "\n"
+         "The panels' settings are kept in $XDG_CONFIG_HOME/quatview/imgui.ini (default ~/.config/quatview);\n"
+         "F12 screenshots and F9 recordings go to the folder the Model panel shows (default: quatview/ in the\n"
+         "pictures folder, ~/Pictures/quatview), each under a new name.\n"
          "\n" +
          options_help(window_arguments()) +
          "\n"
@@ -49,8 +53,9 @@ std::string window_usage() {
          "  info       describe a glTF file\n"
          "  generate   write the bundled model or a test mesh as .glb\n"
          "\n"
-         "exit status: 0 success, 1 no display or no OpenGL, 2 bad arguments or input, 3 an output could not be\n"
-         "written\n";
+         "exit status: 0 success, 1 no display or no OpenGL, 2 bad arguments or input (an output that is the\n"
+         "model, the settings file or another output), 3 an output could not be written (--record, --state-out\n"
+         "and the exit picture are written together or not at all)\n";
 }
 
 Expected<WindowCommand> parse_window_options(const std::vector<std::string>& args) {

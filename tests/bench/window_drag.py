@@ -134,7 +134,7 @@ def drag(quatview, model, run_dir, env, interactive_frames=True):
     Raises DragFailed with a one-line reason; the window never outlives the call."""
     if not shutil.which("xdotool"):
         raise DragFailed("xdotool is not installed (scripts/deps --bench)")
-    os.makedirs(run_dir, exist_ok=True)  # the window's cwd: its imgui.ini and anything else stay in here
+    os.makedirs(run_dir, exist_ok=True)  # the window's cwd and settings folder: nothing of a run stays elsewhere
     state_path = os.path.join(run_dir, "state.json")
     record_path = os.path.join(run_dir, "drag.jsonl")
     err_path = os.path.join(run_dir, "stderr.txt")
@@ -148,8 +148,8 @@ def drag(quatview, model, run_dir, env, interactive_frames=True):
     try:
         with open(err_path, "wb") as err:
             # A process group of its own: a timeout ends the window and anything it started.
-            proc = subprocess.Popen(cmd, env=env, cwd=run_dir, stdout=subprocess.DEVNULL, stderr=err,
-                                    start_new_session=True)
+            proc = subprocess.Popen(cmd, env=dict(env, XDG_CONFIG_HOME=os.path.join(run_dir, "config")), cwd=run_dir,
+                                    stdout=subprocess.DEVNULL, stderr=err, start_new_session=True)
     except OSError as e:
         raise DragFailed(f"could not start {quatview}: {e.strerror}") from None
     try:

@@ -10,7 +10,9 @@ target_compile_definitions(cli_tests PRIVATE
 add_dependencies(cli_tests quatview gltf_hostile_corpus)
 # QUATVIEW_GL_CHECKS=1: a GL error makes `quatview render` fail (render/gl_errors.h), so the test sees it.
 # (ENVIRONMENT before DISCOVERY_TIMEOUT: that keyword ends the PROPERTIES list.)
-gtest_discover_tests(cli_tests PROPERTIES LABELS cli ENVIRONMENT QUATVIEW_GL_CHECKS=1 DISCOVERY_TIMEOUT 60)
+# XDG_CONFIG_HOME: a viewer started by a test keeps its settings in the build tree, never the user's.
+gtest_discover_tests(cli_tests PROPERTIES LABELS cli
+                     ENVIRONMENT "QUATVIEW_GL_CHECKS=1;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config" DISCOVERY_TIMEOUT 60)
 
 # The subcommands called in-process, with their streams captured.
 add_executable(cli_command_tests ${CMAKE_CURRENT_SOURCE_DIR}/generate_command_test.cpp

@@ -10,7 +10,9 @@ target_compile_definitions(hostile_cli_tests PRIVATE
   QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb"
   QUATVIEW_SANITIZED=$<BOOL:${QUATVIEW_SANITIZE}>)
 add_dependencies(hostile_cli_tests quatview)
-set(hostile_environment QUATVIEW_GL_CHECKS=1)
+# XDG_CONFIG_HOME: a viewer started by a test keeps its settings in the build tree, never the user's (the
+# tests that start one give each run a folder of its own).
+set(hostile_environment QUATVIEW_GL_CHECKS=1 XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config)
 if(QUATVIEW_SANITIZE)
   # The sanitized binary still reports memory errors, but not leaks: LeakSanitizer's tracer crashes under
   # these tests' ulimits and parallel writers. Leaks are checked in-process by the unit tests.

@@ -37,7 +37,8 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // One output of one command. In `arguments`, OUT is the output's path, MODEL, SCRIPT and PANELS the
-// inputs' (all shell-quoted when substituted; no test path holds these words); `extension` is what the command wants the name to end in.
+// inputs' (all shell-quoted when substituted; no test path holds these words); `extension` is what the command wants
+// the name to end in.
 struct OutputKind {
   const char* name;
   const char* arguments;
@@ -152,7 +153,9 @@ TEST_F(HostileOutputs, OutputsThatAreNotRegularFilesAreRefusedAndLeft) {
           << r.output;
       struct stat info {};
       ASSERT_EQ(::lstat(path.c_str(), &info), 0) << kind.name << ", " << shape;
-      const bool kept = shape == "fifo" ? S_ISFIFO(info.st_mode) : shape == "folder" ? S_ISDIR(info.st_mode) : S_ISLNK(info.st_mode);
+      const bool kept = shape == "fifo"     ? S_ISFIFO(info.st_mode)
+                        : shape == "folder" ? S_ISDIR(info.st_mode)
+                                            : S_ISLNK(info.st_mode);
       EXPECT_TRUE(kept) << kind.name << ": the " << shape << " was replaced";
       fs::remove_all(path);
     }

@@ -46,8 +46,8 @@ TEST_F(HostileSignals, AFileSizeLimitIsExitThreeNotDeathBySigxfsz) {
   const std::string png = file("out.png");
   std::ofstream(png) << "old";
   // The shell leaves SIGXFSZ at its default, which kills (exit 153) and left the temporary behind.
-  const ProcessRun r = run_process(
-      "ulimit -f 16; exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " + q(png), 60);
+  const ProcessRun r =
+      run_process("ulimit -f 16; exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " + q(png), 60);
   EXPECT_EQ(r.signal, 0) << r.output;
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_TRUE(contains(r.output, "File too large")) << r.output;
@@ -102,17 +102,16 @@ TEST_F(HostileSignals, APngThatFailsLeavesStateJsonAsItWasToo) {
   std::ofstream(state) << "{\"old\":true}\n";
   // 16 KiB: the 512x512 PNG does not fit, STATE.json (a few KiB) does. STATE.json was placed before the
   // PNG was written, so a failed PNG left a new STATE.json beside the old picture.
-  const ProcessRun r = run_process("ulimit -f 16; exec " + q(k_bin) + " render " + q(k_model) +
-                                       " --size 512x512 -o " + q(png) + " --state-out " + q(state),
+  const ProcessRun r = run_process("ulimit -f 16; exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " +
+                                       q(png) + " --state-out " + q(state),
                                    60);
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_EQ(read_all(state), "{\"old\":true}\n");
   EXPECT_EQ(read_all(png), "old picture");
   EXPECT_EQ(names_in(folder_.path()), (std::set<std::string>{"out.png", "state.json"}));
   // Unlimited, both are placed.
-  const ProcessRun ok = run_process("exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " + q(png) +
-                                        " --state-out " + q(state),
-                                    60);
+  const ProcessRun ok = run_process(
+      "exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " + q(png) + " --state-out " + q(state), 60);
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(contains(read_all(state), "\"orientation\""));
   EXPECT_NE(read_all(png), "old picture");

@@ -19,3 +19,7 @@ set_tests_properties(repo.module_headers_with_the_module PROPERTIES LABELS repo)
 add_test(NAME repo.gl_boundary
          COMMAND ${QUATVIEW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/gl_boundary_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(repo.gl_boundary PROPERTIES LABELS repo)
+# Inputs are opened once and checked on their descriptor, by src/fileio only (no stream opens elsewhere).
+add_test(NAME repo.inputs_through_fileio
+         COMMAND ${QUATVIEW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inputs_through_fileio_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo.inputs_through_fileio PROPERTIES LABELS repo)

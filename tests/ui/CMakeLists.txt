@@ -4,3 +4,5 @@ file(GLOB UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.c
 add_executable(ui_tests ${UI_TEST_SOURCES})
 target_link_libraries(ui_tests PRIVATE ui GTest::gtest_main)
 gtest_discover_tests(ui_tests PROPERTIES LABELS ui)
+
+quatview_fuzzer(settings_ini_fuzzer SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/settings_ini_fuzzer.cpp LIBRARIES ui fileio)

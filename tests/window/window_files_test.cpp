@@ -97,7 +97,8 @@ TEST(WindowFiles, ScreenshotsNeverShareANameAndF9KeepsTheRecordingOfRecord) {
   // ended it before, and it was not written at exit), and no second recording was made.
   const std::string record = read_text(run.dir + "/record.jsonl");
   std::size_t o_presses = 0;
-  for (std::size_t at = record.find("\"key\":\"o\""); at != std::string::npos; at = record.find("\"key\":\"o\"", at + 1))
+  for (std::size_t at = record.find("\"key\":\"o\""); at != std::string::npos;
+       at = record.find("\"key\":\"o\"", at + 1))
     ++o_presses;
   EXPECT_EQ(o_presses, 2u) << record;
   for (const std::string& name : files_in(run.dir)) {
