@@ -27,30 +27,30 @@ EnvironmentLookup table(std::map<std::string, std::string> values) {
 }
 
 TEST(DesktopFolders, SettingsFollowXdgConfigHomeElseHome) {
-  EXPECT_EQ(settings_folder(table({{"HOME", "/home/ada"}})), "/home/ada/.config/quatview");
-  EXPECT_EQ(settings_folder(table({{"HOME", "/home/ada"}, {"XDG_CONFIG_HOME", "/cfg"}})), "/cfg/quatview");
+  EXPECT_EQ(settings_folder(table({{"HOME", "/users/ada"}})), "/users/ada/.config/quatview");
+  EXPECT_EQ(settings_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", "/cfg"}})), "/cfg/quatview");
   // A relative XDG_CONFIG_HOME is invalid and ignored (the specification).
-  EXPECT_EQ(settings_folder(table({{"HOME", "/home/ada"}, {"XDG_CONFIG_HOME", "cfg"}})), "/home/ada/.config/quatview");
+  EXPECT_EQ(settings_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", "cfg"}})), "/users/ada/.config/quatview");
   EXPECT_EQ(settings_folder(table({})), "");
   EXPECT_EQ(settings_folder(table({{"HOME", "relative"}})), "");
 }
 
 TEST(DesktopFolders, UserDirsGivesThePicturesFolderAsTheShellWould) {
-  const std::string home = "/home/ada";
+  const std::string home = "/users/ada";
   // The file xdg-user-dirs-update writes (English locale).
   const std::string standard =
       "# This file is written by xdg-user-dirs-update\n"
       "XDG_DESKTOP_DIR=\"$HOME/Desktop\"\n"
       "XDG_PICTURES_DIR=\"$HOME/Pictures\"\n"
       "XDG_VIDEOS_DIR=\"$HOME/Videos\"\n";
-  EXPECT_EQ(pictures_dir_from_user_dirs(standard, home), "/home/ada/Pictures");
-  EXPECT_EQ(pictures_dir_from_user_dirs("XDG_PICTURES_DIR=\"$HOME/Bilder\"\n", home), "/home/ada/Bilder");
+  EXPECT_EQ(pictures_dir_from_user_dirs(standard, home), "/users/ada/Pictures");
+  EXPECT_EQ(pictures_dir_from_user_dirs("XDG_PICTURES_DIR=\"$HOME/Bilder\"\n", home), "/users/ada/Bilder");
   EXPECT_EQ(pictures_dir_from_user_dirs("XDG_PICTURES_DIR=\"/srv/photos/\"", home), "/srv/photos");
   EXPECT_EQ(pictures_dir_from_user_dirs("  XDG_PICTURES_DIR=\"$HOME/My \\\"Shots\\\"\"  \n", home),
-            "/home/ada/My \"Shots\"");
+            "/users/ada/My \"Shots\"");
   // The last assignment wins, as sourcing the file gives.
   EXPECT_EQ(pictures_dir_from_user_dirs("XDG_PICTURES_DIR=\"$HOME/a\"\nXDG_PICTURES_DIR=\"$HOME/b\"\n", home),
-            "/home/ada/b");
+            "/users/ada/b");
   // Unusable values are skipped: relative, unquoted, unterminated, a command substitution, $HOMEx.
   for (const char* bad : {"XDG_PICTURES_DIR=\"Pictures\"", "XDG_PICTURES_DIR=$HOME/Pictures",
                           "XDG_PICTURES_DIR=\"$HOME/Pictures", "XDG_PICTURES_DIR=\"`rm -rf ~`\"",
@@ -64,16 +64,16 @@ TEST(DesktopFolders, PicturesDefaultFromUserDirsElseTheVariableElsePictures) {
   const std::string config = folder.file("config");
   std::filesystem::create_directories(config);
   std::ofstream(config + "/user-dirs.dirs") << "XDG_PICTURES_DIR=\"$HOME/Bilder\"\n";
-  EXPECT_EQ(default_pictures_folder(table({{"HOME", "/home/ada"}, {"XDG_CONFIG_HOME", config}})),
-            "/home/ada/Bilder/quatview");
+  EXPECT_EQ(default_pictures_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", config}})),
+            "/users/ada/Bilder/quatview");
   // No user-dirs.dirs: the variable, else ~/Pictures.
   const std::string empty = folder.file("empty");
   std::filesystem::create_directories(empty);
   EXPECT_EQ(default_pictures_folder(
-                table({{"HOME", "/home/ada"}, {"XDG_CONFIG_HOME", empty}, {"XDG_PICTURES_DIR", "/shots"}})),
+                table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", empty}, {"XDG_PICTURES_DIR", "/shots"}})),
             "/shots/quatview");
-  EXPECT_EQ(default_pictures_folder(table({{"HOME", "/home/ada"}, {"XDG_CONFIG_HOME", empty}})),
-            "/home/ada/Pictures/quatview");
+  EXPECT_EQ(default_pictures_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", empty}})),
+            "/users/ada/Pictures/quatview");
   EXPECT_EQ(default_pictures_folder(table({})), "");
 }
 
@@ -81,8 +81,8 @@ TEST(DesktopFolders, AUserDirsFifoIsNotWaitedOn) {
   TempFolder folder;
   ASSERT_EQ(::mkfifo(folder.file("user-dirs.dirs").c_str(), 0600), 0);
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(default_pictures_folder(table({{"HOME", "/home/ada"}, {"XDG_CONFIG_HOME", folder.path().string()}})),
-            "/home/ada/Pictures/quatview");
+  EXPECT_EQ(default_pictures_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", folder.path().string()}})),
+            "/users/ada/Pictures/quatview");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
 }
 

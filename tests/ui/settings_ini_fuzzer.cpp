@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     broken("an F12/F9 folder that is not absolute", g_state.model.output_folder);
   if (read_and_save(saved) != saved) broken("saving what was read is not a fixed point", saved);
 
-  const std::string pictures = qv::pictures_dir_from_user_dirs(text, "/home/user");
+  const std::string pictures = qv::pictures_dir_from_user_dirs(text, "/users/someone");
   if (!pictures.empty() && pictures.front() != '/') broken("a pictures folder that is not absolute", pictures);
   if (pictures.find('\0') != std::string::npos || pictures.find('\n') != std::string::npos)
     broken("a NUL or a line break in the pictures folder", pictures);
