@@ -192,7 +192,8 @@ TEST(ScreenshotUi, APanelsFileThatIsNotAFileIsRefused) {
   const Expected<HeadlessPicture> result = render_headless(kBundled, options);
   ASSERT_FALSE(result.has_value());
   EXPECT_EQ(exit_code_of(result.error().kind), 2);
-  EXPECT_NE(result.error().message.find("not a readable file"), std::string::npos) << result.error().message;
+  EXPECT_NE(result.error().message.find("is a directory, not a regular file"), std::string::npos)
+      << result.error().message;
 }
 
 }  // namespace
