@@ -30,7 +30,8 @@ TEST(DesktopFolders, SettingsFollowXdgConfigHomeElseHome) {
   EXPECT_EQ(settings_folder(table({{"HOME", "/users/ada"}})), "/users/ada/.config/quatview");
   EXPECT_EQ(settings_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", "/cfg"}})), "/cfg/quatview");
   // A relative XDG_CONFIG_HOME is invalid and ignored (the specification).
-  EXPECT_EQ(settings_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", "cfg"}})), "/users/ada/.config/quatview");
+  EXPECT_EQ(settings_folder(table({{"HOME", "/users/ada"}, {"XDG_CONFIG_HOME", "cfg"}})),
+            "/users/ada/.config/quatview");
   EXPECT_EQ(settings_folder(table({})), "");
   EXPECT_EQ(settings_folder(table({{"HOME", "relative"}})), "");
 }

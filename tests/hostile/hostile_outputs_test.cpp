@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hostile_files.h"
 #include "run_process.h"
 #include "temp_folder.h"
 
@@ -29,12 +30,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string k_bin = QUATVIEW_BINARY;
-const std::string k_model = QUATVIEW_BUNDLED_MODEL;
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+const std::string& k_bin = k_quatview;
+const std::string& k_model = k_bundled_model;
 
 // One output of one command. In `arguments`, OUT is the output's path, MODEL, SCRIPT and PANELS the
 // inputs' (all shell-quoted when substituted; no test path holds these words); `extension` is what the command wants

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hostile_files.h"
 #include "run_process.h"
 #include "temp_folder.h"
 
@@ -18,23 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string k_bin = QUATVIEW_BINARY;
-const std::string k_model = QUATVIEW_BUNDLED_MODEL;
+const std::string& k_bin = k_quatview;
+const std::string& k_model = k_bundled_model;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-int line_count(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 std::string q(const std::string& word) { return shell_quote(word); }
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::set<std::string> names_in(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
-  return names;
-}
 
 class HostileSignals : public ::testing::Test {
  protected:

@@ -32,7 +32,7 @@ absolute() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
 quatview=$(absolute "$quatview") model=$(absolute "$model") out=$(absolute "$out")
 rm -f "$out"/record.jsonl "$out"/state.json "$out"/window.png "$out"/held.png "$out"/rest.png "$out"/exit_code \
   "$out"/notes "$out"/stderr "$out"/imgui.ini
-rm -rf "$out"/pictures
+rm -rf "$out"/pictures "$out"/chosen "$out"/quatview-*
 if [ "${QUATVIEW_KEEP_CONFIG:-}" != 1 ]; then rm -rf "$out"/config; fi
 mkdir -p "$out"/config
 if [ ! -e "$out"/config/user-dirs.dirs ]; then
