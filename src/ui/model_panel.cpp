@@ -97,8 +97,9 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
   ImGui::EndDisabled();
   if (!s.recent.empty()) {
     ImGui::TextDisabled("recent");
+    // The model shown is the newest entry (draw_panels puts each model that loads first, made absolute).
     for (const std::string& path : s.recent) {
-      if (ImGui::Selectable(path.c_str(), path == m.path)) {
+      if (ImGui::Selectable(path.c_str(), &path == &s.recent.front() && !m.path.empty())) {
         out.open_path = path;
         std::strncpy(s.path.data(), path.c_str(), s.path.size() - 1);
       }
