@@ -234,24 +234,25 @@ bool AtomicFile::write(const void* data, std::size_t size) {
   return true;
 }
 
-Expected<void> AtomicFile::finish() {
+Expected<void> AtomicFile::finish_writing() {
+  if (finished_) return {};
   if (fd_ < 0) return fail(ErrorKind::cannot_write, cannot_write(path_, "the file was not opened", what_));
   if (write_errno_) return give_up(std::strerror(write_errno_));
   if (::fsync(fd_) != 0) return give_up(std::string("fsync failed: ") + std::strerror(errno));
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) return give_up(std::string("close failed: ") + std::strerror(errno));
-  // Checked again just before the rename: the target may have become a directory or a FIFO meanwhile.
-  if (Expected<std::string> target_now = check_output_path(path_); !target_now) {
-    abandon();
-    return fail(naming_what(std::move(target_now.error()), what_));
-  }
   finished_ = true;
   return {};
 }
 
 Expected<void> AtomicFile::place() {
   if (!finished_) return fail(ErrorKind::cannot_write, cannot_write(path_, "the file was not finished", what_));
+  // Checked again just before the rename: the target may have become a directory or a FIFO meanwhile.
+  if (Expected<std::string> target_now = check_output_path(path_); !target_now) {
+    abandon();
+    return fail(naming_what(std::move(target_now.error()), what_));
+  }
   const bool keep = existing_ == ExistingFile::keep;
   if ((keep ? rename_without_replacing(temp_.c_str(), target_.c_str()) : ::rename(temp_.c_str(), target_.c_str())) !=
       0) {
@@ -273,7 +274,7 @@ Expected<void> AtomicFile::place() {
 }
 
 Expected<void> AtomicFile::commit() {
-  if (Expected<void> finished = finish(); !finished) return finished;
+  if (Expected<void> finished = finish_writing(); !finished) return finished;
   return place();
 }
 

@@ -47,15 +47,17 @@ class AtomicFile {
                       ExistingFile existing = ExistingFile::replace);
   // Appends bytes to the temporary; a failure is remembered and reported by commit().
   bool write(const void* data, std::size_t size);
-  // finish() then place(): on an error the target is unchanged and the temporary gone.
+  // fsync and close the temporary, which stays until commit(), place() or abandon(): a set of outputs
+  // (atomic_file_set.h) keeps many temporaries without a descriptor each. Reports a failed write (and
+  // then removes the temporary).
+  Expected<void> finish_writing();
+  // Checks the target again (it may have become a directory or a FIFO meanwhile), renames the finished
+  // temporary over it and fsyncs the folder.
+  Expected<void> place();
+  // finish_writing() unless done, then place(): on an error the target is unchanged and the temporary gone.
   Expected<void> commit();
   // Removes the temporary; the target is unchanged.
   void abandon();
-
-  // The two halves of commit(), for committing several files together: fsync and close the temporary and
-  // check the target again; then rename it into place and fsync the folder.
-  Expected<void> finish();
-  Expected<void> place();
   // With ExistingFile::keep: the last open() or place() failed because a file already had the name.
   bool name_taken() const { return name_taken_; }
   // The file replaced (after symlinks), once open() succeeded.

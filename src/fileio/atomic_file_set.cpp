@@ -41,17 +41,13 @@ Expected<void> AtomicFileSet::add(const std::string& path, std::string_view byte
   auto file = std::make_unique<AtomicFile>();
   if (Expected<void> opened = file->open(path, what); !opened) return opened;
   file->write(bytes.data(), bytes.size());
+  // Closed now: a sequence of a thousand pictures holds a thousand temporaries, not descriptors.
+  if (Expected<void> finished = file->finish_writing(); !finished) return finished;
   files_.push_back(std::move(file));
   return {};
 }
 
 Expected<void> AtomicFileSet::commit() {
-  for (auto& file : files_) {
-    if (Expected<void> finished = file->finish(); !finished) {
-      abandon();
-      return finished;
-    }
-  }
   // A signal between two renames would leave half the set placed: it waits until the set is placed or
   // put back (the handler then removes what is left of the temporaries).
   const sigset_t blocked = cleanup_signals();
