@@ -200,7 +200,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   for (const std::string& warning : picture->warnings)
     err << "quatview render: warning: " << printable(warning, 1024) << "\n";
   // The PNG and STATE.json are placed together or not at all (fileio/atomic_file_set.h).
-  const Expected<std::string> png = encode_png(picture->image);
+  const Expected<std::string> png = png_bytes(picture->image);
   if (!png) return output_error(err, "cannot write PNG " + quoted_printable(a.output) + ": " + png.error().message);
   AtomicFileSet files;
   Expected<void> written = files.add(a.output, *png, "PNG");

@@ -224,7 +224,7 @@ void WindowSession::save_screenshot() {
     viewer_.set_status("screenshot skipped: the window has no pixels (minimised?)");
     return;
   }
-  Expected<std::string> written = encode_png(image);
+  Expected<std::string> written = png_bytes(image);
   if (written)
     written = write_new_file(output_folder_in_use(viewer_.panel_state().model), timestamped_stem(), ".png", *written,
                              "the screenshot");
@@ -245,7 +245,7 @@ int WindowSession::finish(std::ostream& err) {
                         "STATE.json");
   }
   if (written && !options_.screenshot_on_exit.empty()) {
-    const Expected<std::string> png = encode_png(exit_picture_);
+    const Expected<std::string> png = png_bytes(exit_picture_);
     written = png ? files.add(options_.screenshot_on_exit, *png, "PNG")
                   : fail(ErrorKind::cannot_write, "cannot write PNG " + quoted_printable(options_.screenshot_on_exit) +
                                                       ": " + png.error().message);

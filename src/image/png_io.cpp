@@ -112,7 +112,7 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
-Expected<std::string> encode_png(const Image& image) {
+Expected<std::string> png_bytes(const Image& image) {
   if (!is_valid(image)) {
     return fail(ErrorKind::cannot_write, "invalid image (" + std::to_string(image.width) + "x" +
                                              std::to_string(image.height) + " with " +
@@ -137,7 +137,7 @@ Expected<std::string> encode_png(const Image& image) {
 }
 
 Expected<void> write_png(const std::string& path, const Image& image) {
-  const Expected<std::string> png = encode_png(image);
+  const Expected<std::string> png = png_bytes(image);
   if (!png) return fail(ErrorKind::cannot_write, "cannot write PNG " + quoted(path) + ": " + png.error().message);
   // Atomic: a failed or interrupted write leaves the old file as it was (see fileio/atomic_file.h).
   return write_file_atomically(path, *png, "PNG");

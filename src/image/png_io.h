@@ -18,9 +18,10 @@ inline constexpr int max_png_side_px = 16384;
 // file cannot be written (missing folder, no permission, disk full). The folder is not created.
 Expected<void> write_png(const std::string& path, const Image& image);
 
-// The PNG file's bytes (what write_png writes), for outputs committed together (fileio/atomic_file_set.h)
-// or under a new name (fileio/new_file.h); a cannot_write error without a path when the image is invalid.
-Expected<std::string> encode_png(const Image& image);
+// The bytes write_png would write, for a caller that commits several files together
+// (fileio/atomic_file_set.h) or under a new name (fileio/new_file.h). A cannot_write error (without a
+// path) for an invalid image.
+Expected<std::string> png_bytes(const Image& image);
 
 // Reads a PNG as RGBA8, or a bad_input error.
 Expected<Image> read_png(const std::string& path);
