@@ -15,7 +15,9 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -45,10 +47,10 @@ struct OutputKind {
 };
 
 const OutputKind k_outputs[] = {
-    {"render -o", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OUT", ".png", false, false},
+    {"render --output", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OUT", ".png", false, false},
     {"render --state-out", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OTHER --state-out OUT",
      ".json", false, false},
-    {"generate -o", "generate aircraft -o OUT", ".glb", false, false},
+    {"generate --output", "generate aircraft -o OUT", ".glb", false, false},
     {"window --record", "MODEL --exit-after 1 --record OUT", ".jsonl", true, false},
     {"window --state-out", "MODEL --exit-after 1 --state-out OUT", ".json", true, false},
     {"window --screenshot-on-exit", "MODEL --exit-after 1 --screenshot-on-exit OUT", ".png", true, false},
@@ -102,6 +104,33 @@ class HostileOutputs : public ::testing::Test {
     return found;
   }
 };
+
+// Every file option a command's --help lists is an output with a row above or one of the inputs named
+// here: an output added to a command fails this test until the table has its row. (--screenshot-on-exit
+// is for tests and has no help line; its row is above all the same.)
+TEST_F(HostileOutputs, EveryFileOptionOfEveryCommandHasARow) {
+  const std::set<std::string> inputs = {"render --panels", "render --script"};
+  std::set<std::string> rows;
+  for (const OutputKind& kind : k_outputs) rows.insert(kind.name);
+  const std::regex file_option(R"(^\s+(?:-[a-z], )?(--[a-z-]+) ([A-Z][A-Z0-9_]*(?:\.[a-z]+)?)\s)");
+  int found = 0;
+  for (const std::string command : {"render", "generate", "info", "rotation", "window"}) {
+    const ProcessRun help =
+        run_process("exec " + shell_quote(k_bin) + (command == "window" ? "" : " " + command) + " --help");
+    ASSERT_EQ(help.exit_code, 0) << command;
+    std::istringstream lines(help.output);
+    for (std::string line; std::getline(lines, line);) {
+      std::smatch match;
+      if (!std::regex_search(line, match, file_option)) continue;
+      const std::string metavar = match[2];
+      if (metavar.find("FILE") == std::string::npos && metavar.find('.') == std::string::npos) continue;
+      const std::string option = command + " " + match[1].str();
+      ++found;
+      EXPECT_TRUE(rows.count(option) || inputs.count(option)) << option << " " << metavar << ": no row in k_outputs";
+    }
+  }
+  EXPECT_EQ(found, 7);  // render: --output --panels --script --state-out; generate --output; the window's two
+}
 
 TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
   for (const OutputKind& kind : k_outputs) {
