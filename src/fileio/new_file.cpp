@@ -7,6 +7,7 @@ namespace qv {
 
 Expected<std::string> write_new_file(const std::string& folder, const std::string& stem, const std::string& extension,
                                      std::string_view bytes, const std::string& what) {
+  if (folder.empty()) return fail(ErrorKind::cannot_write, "cannot write " + what + ": no folder to write it to");
   if (Expected<void> made = make_folders(folder, 0777); !made) return fail(made.error());
   constexpr int k_max_tries = 10000;
   for (int n = 1; n <= k_max_tries; ++n) {
