@@ -4,7 +4,8 @@
 # fails the test instead of stalling ctest.
 add_executable(hostile_cli_tests hostile_cli_test.cpp hostile_outputs_test.cpp hostile_signals_test.cpp run_process.cpp)
 target_include_directories(hostile_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/image)
-target_link_libraries(hostile_cli_tests PRIVATE image gltf GTest::gtest_main)
+find_package(Threads REQUIRED)
+target_link_libraries(hostile_cli_tests PRIVATE image gltf Threads::Threads GTest::gtest_main)
 target_compile_definitions(hostile_cli_tests PRIVATE
   QUATVIEW_BINARY="$<TARGET_FILE:quatview>"
   QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb"

@@ -1,12 +1,18 @@
 // hostile_signals_test.cpp: signals and streams that used to kill quatview without a word, and the
 // outputs of one command committed together. `ulimit -f` (SIGXFSZ at its default) and a closed stdout
 // pipe (SIGPIPE) are a failed write: exit 3, one line, no temporary; SIGQUIT, SIGUSR1, SIGUSR2 and
-// SIGALRM mid-write leave the old file or the complete new one, and no temporary.
+// SIGALRM mid-write leave the old file or the complete new one, and no temporary; an input swapped for a
+// FIFO while it is opened is refused, never waited on.
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -103,6 +109,39 @@ TEST_F(HostileSignals, APngThatFailsLeavesStateJsonAsItWasToo) {
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(contains(read_all(state), "\"orientation\""));
   EXPECT_NE(read_all(png), "old picture");
+}
+
+// --panels swapped between a regular file and a FIFO while the render starts: the name was checked with
+// is_regular_file and then opened again by name, so a swap between the two opened the FIFO and hung the
+// render. Opened once and checked on its descriptor, each run reads the file or refuses the FIFO at once.
+TEST_F(HostileSignals, APanelsFileSwappedForAFifoNeverHangsTheRender) {
+  std::ofstream(file("regular.ini")) << "[Window][Model]\nCollapsed=0\n";
+  ASSERT_EQ(::mkfifo(file("pipe").c_str(), 0600), 0);
+  std::atomic<bool> stop{false};
+  std::thread swapper([&] {
+    // panels.ini is a symlink, replaced by rename (atomic) to point at one and then the other.
+    for (int i = 0; !stop.load(); ++i) {
+      const std::string next = file("next.ini");
+      ::unlink(next.c_str());
+      if (::symlink(file(i % 2 ? "pipe" : "regular.ini").c_str(), next.c_str()) == 0)
+        ::rename(next.c_str(), file("panels.ini").c_str());
+    }
+  });
+  int hung = 0, read = 0, refused = 0;
+  for (int run = 0; run < 24; ++run) {
+    const ProcessRun r = run_process("exec " + q(k_bin) + " render " + q(k_model) + " --size 32x32 --ui --panels " +
+                                         q(file("panels.ini")) + " -o " + q(file("out.png")),
+                                     10);
+    if (r.timed_out) ++hung;
+    if (r.exit_code == 0) ++read;
+    if (r.exit_code == 2 && contains(r.output, "not a regular file")) ++refused;
+  }
+  stop = true;
+  swapper.join();
+  EXPECT_EQ(hung, 0);
+  EXPECT_EQ(read + refused, 24) << read << " read, " << refused << " refused";
+  RecordProperty("read", read);
+  RecordProperty("refused", refused);
 }
 
 }  // namespace
