@@ -6,6 +6,7 @@
 #include "cli/render_reference.h"
 #include "cli/render_sequence.h"
 #include "fileio/atomic_file.h"
+#include "fileio/atomic_file_set.h"
 #include "fileio/distinct_files.h"
 #include "hosts/headless_render.h"
 #include "image/png_io.h"
@@ -70,7 +71,8 @@ std::string usage() {
          "\n"
          "The picture is at most 16384 pixels per side and 2^26 pixels in all (also for a script's size line).\n"
          "A script's double-clicks (each draws a frame) and its pictures draw at most 2^28 pixels in all.\n"
-         "Outputs are written atomically and must not be the model, the script, a reference or each other.\n"
+         "Outputs are written atomically, all or none, and must not be the model, the script, the panels file,\n"
+         "a reference or each other.\n"
          "\n" +
          render_reference_help() + "\n" + render_sequence_help() +
          "\n"
@@ -191,6 +193,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   // model into a PNG), and each output must be a regular file or a new one in an existing folder.
   std::vector<NamedFile> inputs{{"the model", a.model}};
   if (!a.script.empty()) inputs.push_back({"--script", a.script});
+  if (!a.panels.empty()) inputs.push_back({"--panels", a.panels});
   std::vector<NamedFile> outputs;
   if (!a.output.empty() && !*sequence) outputs.push_back({"-o", a.output});
   if (!a.state_out.empty()) outputs.push_back({"--state-out", a.state_out});
@@ -226,11 +229,11 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   options.file_camera = a.file_camera;
   options.ui = a.ui;
   options.script_path = a.script;
-  options.state_out_path = a.state_out;
+  options.state = !a.state_out.empty();
   options.panels_ini_path = a.panels;
   options.content_scale = a.content_scale;
   options.trace = reference->needs_trace();
-  if (*sequence) return run_render_sequence(**sequence, sequence_files, a.model, options, out, err);
+  if (*sequence) return run_render_sequence(**sequence, sequence_files, a.model, a.state_out, options, out, err);
   const Expected<LoadedReferences> references = load_references(*reference);
   if (!references) {
     err << "quatview render: " << printable(references.error().message, 1024) << "\n";
@@ -244,9 +247,15 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   for (const std::string& warning : picture->warnings)
     err << "quatview render: warning: " << printable(warning, 1024) << "\n";
   if (reference->compares() || !reference->trace.empty())
-    return finish_render_reference(*reference, *references, a.output, *picture, out, err);
-  if (Expected<void> written = write_png(a.output, picture->image); !written)
-    return output_error(err, written.error().message);
+    return finish_render_reference(*reference, *references, a.output, a.state_out, *picture, out, err);
+  // The PNG and STATE.json are placed together or not at all (fileio/atomic_file_set.h).
+  const Expected<std::string> png = png_bytes(picture->image);
+  if (!png) return output_error(err, "cannot write PNG " + quoted_printable(a.output) + ": " + png.error().message);
+  AtomicFileSet files;
+  Expected<void> written = files.add(a.output, *png, "PNG");
+  if (written && !a.state_out.empty()) written = files.add(a.state_out, picture->state_json, "STATE.json");
+  if (written) written = files.commit();
+  if (!written) return output_error(err, written.error().message);
   out << printable(a.output, k_printable_path_bytes) << "\n";
   return 0;
 }

@@ -127,7 +127,8 @@ Expected<LoadedReferences> load_references(const RenderReference& r) {
 }
 
 int finish_render_reference(const RenderReference& r, const LoadedReferences& loaded, const std::string& output,
-                            const HeadlessPicture& picture, std::ostream& out, std::ostream& err) {
+                            const std::string& state_out, const HeadlessPicture& picture, std::ostream& out,
+                            std::ostream& err) {
   // --- Compare (a reference of another size is bad input: exit 2, nothing written) ---
   std::optional<CompareResult> compared;
   if (loaded.picture) {
@@ -139,24 +140,26 @@ int finish_render_reference(const RenderReference& r, const LoadedReferences& lo
   if (loaded.trace) traced = compare_traces(picture.trace, *loaded.trace, r.trace_tolerance_deg);
   const bool differs = (compared && !compared->pass) || (traced && !traced->pass);
 
-  // --- Write: always without a reference, else only when something differs; all or none ---
+  // --- Write: the pictures always without a reference, else only when something differs; STATE.json
+  // always; all or none ---
   std::vector<std::string> written;
+  AtomicFileSet files;
+  const auto add_png = [&](const std::string& path, const Image& image) -> Expected<void> {
+    Expected<std::string> bytes = png_bytes(image);
+    if (!bytes) return fail(bytes.error());
+    return files.add(path, *bytes, "PNG");
+  };
+  Expected<void> added{};
   if (!r.compares() || differs) {
-    AtomicFileSet files;
-    const auto add_png = [&](const std::string& path, const Image& image) -> Expected<void> {
-      Expected<std::string> bytes = png_bytes(image);
-      if (!bytes) return fail(bytes.error());
-      return files.add(path, *bytes, "PNG");
-    };
-    Expected<void> added{};
     if (!output.empty()) added = add_png(output, picture.image);
     if (added && !r.diff.empty() && compared) added = add_png(r.diff, compared->diff);
     if (added && !r.trace.empty()) added = files.add(r.trace, format_trace(picture.trace), "trace");
-    if (added) added = files.commit();
-    if (!added) return report(err, added.error());
     for (const std::string& path : {output, compared ? r.diff : std::string(), r.trace})
       if (!path.empty()) written.push_back(path);
   }
+  if (added && !state_out.empty()) added = files.add(state_out, picture.state_json, "STATE.json");
+  if (added && files.size() > 0) added = files.commit();
+  if (!added) return report(err, added.error());
 
   // --- Report ---
   if (r.json) {
@@ -178,7 +181,7 @@ int finish_render_reference(const RenderReference& r, const LoadedReferences& lo
   } else {
     if (compared) out << "reference " << quoted_printable(r.reference) << ": " << compared->summary << "\n";
     if (traced) out << "reference trace " << quoted_printable(r.reference_trace) << ": " << traced->summary << "\n";
-    for (const std::string& path : written) out << path << "\n";
+    for (const std::string& path : written) out << printable(path, k_printable_path_bytes) << "\n";
   }
   return differs ? exit_code_differs : 0;
 }

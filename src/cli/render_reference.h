@@ -54,8 +54,10 @@ struct LoadedReferences {
 Expected<LoadedReferences> load_references(const RenderReference& r);
 
 // After the render: compares, prints one line per comparison (or --json), writes the outputs when they
-// are due, and returns the exit code. `output` is -o (may be empty with a reference).
+// are due, and returns the exit code. `output` is -o (may be empty with a reference); `state_out`
+// (--state-out, may be empty) is written whether or not the comparisons match, together with the rest.
 int finish_render_reference(const RenderReference& r, const LoadedReferences& loaded, const std::string& output,
-                            const HeadlessPicture& picture, std::ostream& out, std::ostream& err);
+                            const std::string& state_out, const HeadlessPicture& picture, std::ostream& out,
+                            std::ostream& err);
 
 }  // namespace qv

@@ -130,7 +130,7 @@ Expected<std::vector<std::string>> sequence_paths(const RenderSequence& sequence
 }
 
 int run_render_sequence(const RenderSequence& sequence, const std::vector<std::string>& paths, const std::string& model,
-                        HeadlessOptions options, std::ostream& out, std::ostream& err) {
+                        const std::string& state_out, HeadlessOptions options, std::ostream& out, std::ostream& err) {
   AtomicFileSet files;
   options.picture_every_s = sequence.every_ms / 1000.0;
   options.turntable_pictures = sequence.turntable;
@@ -148,8 +148,11 @@ int run_render_sequence(const RenderSequence& sequence, const std::vector<std::s
   if (files.size() != paths.size())
     return report(err, Error{ErrorKind::cannot_write, "the sequence drew " + std::to_string(files.size()) +
                                                           " pictures of " + std::to_string(paths.size())});
+  if (!state_out.empty())
+    if (Expected<void> added = files.add(state_out, drawn->state_json, "STATE.json"); !added)
+      return report(err, added.error());
   if (Expected<void> committed = files.commit(); !committed) return report(err, committed.error());
-  for (const std::string& path : paths) out << path << "\n";
+  for (const std::string& path : paths) out << printable(path, k_printable_path_bytes) << "\n";
   return 0;
 }
 

@@ -18,7 +18,7 @@ const ArgumentSpec& window_arguments() {
       {{"--size", "", 1, "WxH", "window size in window units (default 1280x800)"},
        {"--record", "", 1, "FILE.jsonl",
         "record the session as an event script from the first event, written at exit\n"
-        "(`quatview render MODEL --script FILE.jsonl` replays it)"},
+        "(`quatview render MODEL --script FILE.jsonl` replays it; F9 then records nothing else)"},
        {"--state-out", "", 1, "STATE.json", "write the final state at exit, as `quatview render --state-out` does"},
        {"--content-scale", "", 1, "S", "text and panels at content scale 1 or 2 (default: the monitor's)"},
        {"--interactive-frames", "", 1, "on|off",
@@ -41,6 +41,10 @@ std::string window_usage() {
          "Opens MODEL (.gltf or .glb; default: the bundled aircraft) in a window. Drag with the left button to\n"
          "rotate, right or middle button to pan, wheel to zoom; H lists every key. Drop a file to open it.\n"
          "Ctrl+Q or the window's close button quits.\n"
+         "\n"
+         "The panels' settings are kept in $XDG_CONFIG_HOME/quatview/imgui.ini (default ~/.config/quatview);\n"
+         "F12 screenshots and F9 recordings go to the folder the Model panel shows (default: quatview/ in the\n"
+         "pictures folder, ~/Pictures/quatview), each under a new name.\n"
          "\n" +
          options_help(window_arguments()) +
          "\n"
@@ -51,8 +55,10 @@ std::string window_usage() {
          "  generate   write the bundled model or a test mesh as .glb\n"
          "  compare    compare a picture with a reference PNG (docs/testing-your-models.md)\n"
          "\n"
-         "exit status: 0 success, 1 no display or no OpenGL, 2 bad arguments or input, 3 an output could not be\n"
-         "written, 4 a comparison (compare, render --reference or --reference-trace) found a difference\n"
+         "exit status: 0 success, 1 no display or no OpenGL, 2 bad arguments or input (an output that is the\n"
+         "model, the settings file or another output), 3 an output could not be written (--record, --state-out\n"
+         "and the exit picture are written together or not at all), 4 a comparison (compare, render --reference\n"
+         "or --reference-trace) found a difference\n"
          "\n"
          "installed: bin/quatview, the bundled model, the desktop entry, the icon, this manual and the docs; for\n"
          "programs of your own the trackball and the rotation maths as libraries (the dev component, Debian's\n"
@@ -104,15 +110,19 @@ Expected<WindowCommand> parse_window_options(const std::vector<std::string>& arg
   return command;
 }
 
-Expected<void> check_window_outputs(const WindowOptions& options, const std::string& model) {
+Expected<void> check_window_outputs(const WindowOptions& options, const std::string& model,
+                                    const std::string& settings_path) {
   std::vector<NamedFile> outputs;
+  if (!settings_path.empty()) outputs.push_back({"the settings file", settings_path});
   if (!options.record_path.empty()) outputs.push_back({"--record", options.record_path});
   if (!options.state_out_path.empty()) outputs.push_back({"--state-out", options.state_out_path});
   if (!options.screenshot_on_exit.empty()) outputs.push_back({"--screenshot-on-exit", options.screenshot_on_exit});
   if (Expected<void> distinct = check_distinct_files({{"the model", model}}, outputs); !distinct) return distinct;
+  // The settings file is checked when it is read and written (a refusal there costs the settings only).
   for (const NamedFile& output : outputs)
-    if (Expected<std::string> target = check_output_path(output.path); !target)
-      return fail_with_prefix(output.role + ": ", target.error());
+    if (output.path != settings_path)
+      if (Expected<std::string> target = check_output_path(output.path); !target)
+        return fail_with_prefix(output.role + ": ", target.error());
   return {};
 }
 

@@ -19,7 +19,8 @@ inline constexpr int max_png_side_px = 16384;
 Expected<void> write_png(const std::string& path, const Image& image);
 
 // The bytes write_png would write, for a caller that commits several files together
-// (fileio/atomic_file_set.h). A cannot_write error for an invalid image.
+// (fileio/atomic_file_set.h) or under a new name (fileio/new_file.h). A cannot_write error (without a
+// path) for an invalid image.
 Expected<std::string> png_bytes(const Image& image);
 
 // Reads a PNG as RGBA8, or a bad_input error.

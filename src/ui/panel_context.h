@@ -85,8 +85,9 @@ struct PanelOutput {
   bool undo = false, redo = false, reset = false, snap = false;
   std::optional<std::string> open_path;  // open this model
   bool reload = false;
-  std::optional<int> camera;  // look through ModelInfo::cameras[*camera], -1 the framing
-  std::string status;         // a notice for the status line (e.g. "copied ...")
+  std::optional<int> camera;           // look through ModelInfo::cameras[*camera], -1 the framing
+  std::string status;                  // a notice for the status line (e.g. "copied ...")
+  bool output_folder_changed = false;  // ModelPanelState::output_folder was chosen (imgui.ini keeps it)
 
   // Drawn this frame in the scene.
   std::vector<WorldSegment> lines;
@@ -108,6 +109,7 @@ struct PanelOutput {
     trackball_changed = undo = redo = reset = snap = reload = hide_model = animating = gimbal_view = false;
     lecture_view = false;
     model_frame = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+    output_folder_changed = false;
     open_path.reset();
     camera.reset();
     status.clear();

@@ -2,15 +2,18 @@
 # devices, FIFOs and symlinks; writes that fail or are killed; huge, endless and hostile inputs; full and
 # closed stdout. Every run has a timeout and its peak memory is measured (wait4), so a hang or a blow-up
 # fails the test instead of stalling ctest.
-add_executable(hostile_cli_tests hostile_cli_test.cpp run_process.cpp)
+add_executable(hostile_cli_tests hostile_cli_test.cpp hostile_outputs_test.cpp hostile_signals_test.cpp run_process.cpp)
 target_include_directories(hostile_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/image)
-target_link_libraries(hostile_cli_tests PRIVATE image gltf GTest::gtest_main)
+find_package(Threads REQUIRED)
+target_link_libraries(hostile_cli_tests PRIVATE image gltf Threads::Threads GTest::gtest_main)
 target_compile_definitions(hostile_cli_tests PRIVATE
   QUATVIEW_BINARY="$<TARGET_FILE:quatview>"
   QUATVIEW_BUNDLED_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_plane.glb"
   QUATVIEW_SANITIZED=$<BOOL:${QUATVIEW_SANITIZE}>)
 add_dependencies(hostile_cli_tests quatview)
-set(hostile_environment QUATVIEW_GL_CHECKS=1)
+# XDG_CONFIG_HOME: a viewer started by a test keeps its settings in the build tree, never the user's (the
+# tests that start one give each run a folder of its own).
+set(hostile_environment QUATVIEW_GL_CHECKS=1 XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config)
 if(QUATVIEW_SANITIZE)
   # The sanitized binary still reports memory errors, but not leaks: LeakSanitizer's tracer crashes under
   # these tests' ulimits and parallel writers. Leaks are checked in-process by the unit tests.
