@@ -1,7 +1,7 @@
 // hostile_outputs_test.cpp: every output of every command in one table, each driven through the same
 // checks, so that an output added to a command without its row is the only way to skip them:
-//   - an output that is one of the command's inputs (the model, --script, --panels) is refused (exit 2)
-//     and the input kept;
+//   - an output that is one of the command's inputs (the model, --script, --panels, a reference) is
+//     refused (exit 2) and the input kept;
 //   - an output that is a FIFO, a directory or a link to a device is refused (exit 3, at once) and left;
 //   - a write that fails (`ulimit -f 0`) leaves the file that was there as it was, and no temporary;
 //   - a 250-character name (legal: NAME_MAX is 255) is written.
@@ -35,21 +35,27 @@ namespace fs = std::filesystem;
 const std::string& k_bin = k_quatview;
 const std::string& k_model = k_bundled_model;
 
-// One output of one command. In `arguments`, OUT is the output's path, MODEL, SCRIPT and PANELS the
-// inputs' (all shell-quoted when substituted; no test path holds these words); `extension` is what the command wants
-// the name to end in.
+// One output of one command. In `arguments`, OUT is the output's path, MODEL, SCRIPT, PANELS, REF (a
+// picture unlike the model's) and BASE (the model's picture) the inputs' (all shell-quoted when
+// substituted; no test path holds these words); `extension` is what the command wants the name to end
+// in; `written_exit` the exit status of a run that writes it (4: the output of a failed comparison).
 struct OutputKind {
   const char* name;
   const char* arguments;
   const char* extension;
   bool window;    // the viewer: its writes need a display (xvfb-run)
   bool settings;  // the settings file: OUT is $XDG_CONFIG_HOME/quatview/imgui.ini, not an argument
+  int written_exit = 0;
 };
 
 const OutputKind k_outputs[] = {
     {"render --output", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OUT", ".png", false, false},
     {"render --state-out", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OTHER --state-out OUT",
      ".json", false, false},
+    {"render --trace", "render MODEL --size 64x64 --script SCRIPT -o OTHER --trace OUT", ".jsonl", false, false},
+    {"render --diff", "render MODEL --size 64x64 --script SCRIPT --reference REF -o OTHER --diff OUT", ".png", false,
+     false, 4},
+    {"compare --diff", "compare BASE REF --diff OUT", ".png", false, false, 4},
     {"generate --output", "generate aircraft -o OUT", ".glb", false, false},
     {"window --record", "MODEL --exit-after 1 --record OUT", ".jsonl", true, false},
     {"window --state-out", "MODEL --exit-after 1 --state-out OUT", ".json", true, false},
@@ -69,16 +75,24 @@ class HostileOutputs : public ::testing::Test {
     write_text(file("events.jsonl"), "{\"t\":0,\"event\":\"frame\"}\n");
     write_text(file("panels.ini"), "[Window][Model]\nCollapsed=0\n");
     fs::create_directories(config() + "/quatview");
+    for (const auto& [name, orientation] : {std::pair{"base.png", "axis:0,1,0:0"}, std::pair{"ref.png", "axis:0,1,0:90"}})
+      ASSERT_EQ(run_process("exec " + shell_quote(k_bin) + " render " + shell_quote(file("model.glb")) +
+                            " --size 64x64 --orientation " + orientation + " -o " + shell_quote(file(name)))
+                    .exit_code,
+                0);
   }
 
   // The command line of `kind` writing to `out`, with the inputs at `model`, `script`, `panels`.
   std::string command(const OutputKind& kind, const std::string& out, const std::string& model,
-                      const std::string& script, const std::string& panels, const std::string& limit = "") const {
+                      const std::string& script, const std::string& panels, const std::string& limit = "",
+                      const std::string& ref = "", const std::string& base = "") const {
     std::string arguments = kind.arguments;
     const std::pair<std::string, std::string> values[] = {{"OUT", shell_quote(out)},
                                                           {"MODEL", shell_quote(model)},
                                                           {"SCRIPT", shell_quote(script)},
                                                           {"PANELS", shell_quote(panels)},
+                                                          {"REF", shell_quote(ref.empty() ? file("ref.png") : ref)},
+                                                          {"BASE", shell_quote(base.empty() ? file("base.png") : base)},
                                                           {"OTHER", shell_quote(file("other.png"))}};
     for (const auto& [key, value] : values)
       for (std::size_t at = arguments.find(key); at != std::string::npos; at = arguments.find(key, at + value.size()))
@@ -109,12 +123,12 @@ class HostileOutputs : public ::testing::Test {
 // here: an output added to a command fails this test until the table has its row. (--screenshot-on-exit
 // is for tests and has no help line; its row is above all the same.)
 TEST_F(HostileOutputs, EveryFileOptionOfEveryCommandHasARow) {
-  const std::set<std::string> inputs = {"render --panels", "render --script"};
+  const std::set<std::string> inputs = {"render --panels", "render --script", "render --reference"};
   std::set<std::string> rows;
   for (const OutputKind& kind : k_outputs) rows.insert(kind.name);
   const std::regex file_option(R"(^\s+(?:-[a-z], )?(--[a-z-]+) ([A-Z][A-Z0-9_]*(?:\.[a-z]+)?)\s)");
   int found = 0;
-  for (const std::string command : {"render", "generate", "info", "rotation", "window"}) {
+  for (const std::string command : {"render", "compare", "generate", "info", "rotation", "window"}) {
     const ProcessRun help =
         run_process("exec " + shell_quote(k_bin) + (command == "window" ? "" : " " + command) + " --help");
     ASSERT_EQ(help.exit_code, 0) << command;
@@ -129,12 +143,14 @@ TEST_F(HostileOutputs, EveryFileOptionOfEveryCommandHasARow) {
       EXPECT_TRUE(rows.count(option) || inputs.count(option)) << option << " " << metavar << ": no row in k_outputs";
     }
   }
-  EXPECT_EQ(found, 7);  // render: --output --panels --script --state-out; generate --output; the window's two
+  // render: --output --panels --script --state-out --reference --diff --trace; compare --diff;
+  // generate --output; the window's two
+  EXPECT_EQ(found, 11);
 }
 
 TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
   for (const OutputKind& kind : k_outputs) {
-    for (const std::string input : {"MODEL", "SCRIPT", "PANELS"}) {
+    for (const std::string input : {"MODEL", "SCRIPT", "PANELS", "REF", "BASE"}) {
       if (!contains(kind.arguments, input)) continue;
       // The input is a copy of the model (refused before anything is read); for the settings file, the
       // model is opened from the settings file's place.
@@ -144,7 +160,8 @@ TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
       fs::copy_file(k_model, path, fs::copy_options::overwrite_existing);
       const auto given = [&](const char* role, const std::string& usual) { return input == role ? path : usual; };
       const std::string line = command(kind, path, given("MODEL", file("model.glb")),
-                                       given("SCRIPT", file("events.jsonl")), given("PANELS", file("panels.ini")));
+                                       given("SCRIPT", file("events.jsonl")), given("PANELS", file("panels.ini")), "",
+                                       given("REF", file("ref.png")), given("BASE", file("base.png")));
       const std::string before = file_sha256(path);
       const ProcessRun r = run_process(line, 30);
       EXPECT_EQ(r.exit_code, 2) << kind.name << " = " << input << "\n" << r.output;
@@ -153,7 +170,10 @@ TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
     }
   }
   // The settings file may not be another output either.
-  const ProcessRun r = run_process(command(k_outputs[4], settings_file()), 30);
+  const OutputKind& window_state = *std::find_if(std::begin(k_outputs), std::end(k_outputs), [](const OutputKind& k) {
+    return std::string(k.name) == "window --state-out";
+  });
+  const ProcessRun r = run_process(command(window_state, settings_file()), 30);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "same file as the settings file")) << r.output;
 }
@@ -215,7 +235,7 @@ TEST_F(HostileOutputs, ALongLegalNameIsWritten) {
     if (kind.settings) continue;  // its name is fixed
     const std::string name = std::string(250 - std::string(kind.extension).size(), 'n') + kind.extension;
     const ProcessRun r = run_process(command(kind, file(name)), 60);
-    EXPECT_EQ(r.exit_code, 0) << kind.name << "\n" << r.output;
+    EXPECT_EQ(r.exit_code, kind.written_exit) << kind.name << "\n" << r.output;
     EXPECT_TRUE(fs::is_regular_file(file(name))) << kind.name;
     EXPECT_GT(fs::file_size(file(name)), 0u) << kind.name;
     fs::remove(file(name));
