@@ -28,6 +28,10 @@ struct TrackballStatus {
   bool axis_locked = false;     // a Shift constraint or a snapped axis is in effect in this drag
   bool constrained = false;     // ... and it is Shift's constraint
   glm::vec3 axis_camera{0.0f};  // the locked axis, camera space (unit)
+  // skip_back_transform: the last drag done right (Trackball::back_transformed_reference), and whether
+  // the camera's axes are the world's (then the world frame shows no difference).
+  std::optional<glm::quat> reference;
+  bool camera_unturned = true;
 };
 
 // The loaded model as the Model panel shows it (the host copies it from its loader's summary).
@@ -92,12 +96,18 @@ struct PanelOutput {
   bool hide_model = false;         // the ghosts replace the model (comparison strips)
   bool animating = false;          // a panel animates: the host must draw the next frame too
   bool gimbal_view = false;        // the camera looks from gimbal_view_tilt() (no ring edge-on)
+  bool lecture_view = false;       // ... with the lecture's up (+z) up on the screen
+  // The model (and its ghosts) drawn as orientation * model_frame: shown on other axes than its own, the
+  // orientation unchanged (the Euler gimbals panel's lecture frame).
+  glm::quat model_frame{1.0f, 0.0f, 0.0f, 0.0f};
 
   // Back to "no requests", keeping the vectors' storage: the host reuses one PanelOutput every frame.
   void clear() {
     orientation.reset();
     orientation_step = false;
     trackball_changed = undo = redo = reset = snap = reload = hide_model = animating = gimbal_view = false;
+    lecture_view = false;
+    model_frame = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     open_path.reset();
     camera.reset();
     status.clear();
