@@ -36,6 +36,9 @@ constexpr FieldName k_setting_names[] = {
     {setting_frame, "frame"},
     {setting_snap_duration_s, "snap_duration_s"},
     {setting_skip_back_transform, "skip_back_transform"},
+    {setting_up_axis, "up_axis"},
+    {setting_clamp_elevation, "clamp_elevation"},
+    {setting_flick_min_deg_s, "flick_min_deg_s"},
     {setting_interactive_frames, "interactive_frames"},
 };
 
@@ -208,7 +211,9 @@ class LineParser {
       TrackballSettings& s = change->values;
       bool ok = true;
       switch (field->field) {
-        case setting_variant: ok = choice("variant", parse_drag_mode, "absolute, incremental", &s.mode); break;
+        case setting_variant:
+          ok = choice("variant", parse_drag_mode, "absolute, incremental, turntable", &s.mode);
+          break;
         case setting_angle: ok = choice("angle", parse_arc_angle, "single, doubled", &s.angle); break;
         case setting_surface:
           ok = choice("surface", parse_projection_surface, "sphere, bell, arcball", &s.surface);
@@ -217,6 +222,9 @@ class LineParser {
         case setting_frame: ok = choice("frame", parse_rotation_frame, "world, object", &s.frame); break;
         case setting_spin: ok = boolean("spin", &s.spin); break;
         case setting_skip_back_transform: ok = boolean("skip_back_transform", &s.skip_back_transform); break;
+        case setting_up_axis: ok = choice("up_axis", parse_up_axis, "y, z", &s.up_axis); break;
+        case setting_clamp_elevation: ok = boolean("clamp_elevation", &s.clamp_elevation); break;
+        case setting_flick_min_deg_s: ok = float_number("flick_min_deg_s", &s.flick_min_deg_s); break;
         case setting_interactive_frames: ok = boolean("interactive_frames", &change->interactive_frames); break;
         case setting_radius_fraction: ok = float_number("radius_fraction", &s.radius_fraction); break;
         case setting_gain: ok = float_number("gain", &s.gain); break;
@@ -333,6 +341,9 @@ void apply(const SettingsChange& change, TrackballSettings& s) {
   if (f & setting_frame) s.frame = v.frame;
   if (f & setting_snap_duration_s) s.snap_duration_s = v.snap_duration_s;
   if (f & setting_skip_back_transform) s.skip_back_transform = v.skip_back_transform;
+  if (f & setting_up_axis) s.up_axis = v.up_axis;
+  if (f & setting_clamp_elevation) s.clamp_elevation = v.clamp_elevation;
+  if (f & setting_flick_min_deg_s) s.flick_min_deg_s = v.flick_min_deg_s;
 }
 
 SettingsChange change_between(const TrackballSettings& a, const TrackballSettings& b) {
@@ -350,6 +361,9 @@ SettingsChange change_between(const TrackballSettings& a, const TrackballSetting
   if (a.frame != b.frame) c.fields |= setting_frame;
   if (a.snap_duration_s != b.snap_duration_s) c.fields |= setting_snap_duration_s;
   if (a.skip_back_transform != b.skip_back_transform) c.fields |= setting_skip_back_transform;
+  if (a.up_axis != b.up_axis) c.fields |= setting_up_axis;
+  if (a.clamp_elevation != b.clamp_elevation) c.fields |= setting_clamp_elevation;
+  if (a.flick_min_deg_s != b.flick_min_deg_s) c.fields |= setting_flick_min_deg_s;
   return c;
 }
 
@@ -492,6 +506,9 @@ void write_settings_fields(JsonWriter& json, const SettingsChange& change) {
       case setting_frame: json.value(name_of(s.frame)); break;
       case setting_spin: json.value(s.spin); break;
       case setting_skip_back_transform: json.value(s.skip_back_transform); break;
+      case setting_up_axis: json.value(name_of(s.up_axis)); break;
+      case setting_clamp_elevation: json.value(s.clamp_elevation); break;
+      case setting_flick_min_deg_s: json.value_shortest_float(s.flick_min_deg_s); break;
       case setting_radius_fraction: json.value_shortest_float(s.radius_fraction); break;
       case setting_gain: json.value_shortest_float(s.gain); break;
       case setting_half_life_s: json.value_shortest_float(s.spin_half_life_s); break;

@@ -40,10 +40,14 @@ enum SettingField : unsigned {
   setting_frame = 1u << 10,
   setting_snap_duration_s = 1u << 11,
   setting_skip_back_transform = 1u << 12,
-  setting_all = (1u << 13) - 1,  // the trackball's settings
+  // The turntable's and the flick's
+  setting_up_axis = 1u << 13,
+  setting_clamp_elevation = 1u << 14,
+  setting_flick_min_deg_s = 1u << 15,
+  setting_all = (1u << 16) - 1,  // the trackball's settings
   // The viewer's, not the trackball's: lighter frames while moving (viewer/frame_quality.h). Only the
   // window draws interactive frames; a headless replay keeps the value and draws its still picture.
-  setting_interactive_frames = 1u << 13,
+  setting_interactive_frames = 1u << 16,
 };
 
 // A "set" line changes only the fields it names; the others keep their earlier values.

@@ -11,6 +11,7 @@
 #include "trackball/drag_rotation.h"
 #include "trackball/projection_surface.h"
 #include "trackball/spin.h"
+#include "trackball/turntable.h"
 
 namespace qv {
 namespace {
@@ -141,7 +142,7 @@ bool Trackball::press(glm::vec2 px, PressOptions options, double t_s) {
   p_from_ = p_now_ = p_press_;
   last_px_ = px;
   locked_ = false;
-  constrained_ = options.constrain_to_axis;
+  constrained_ = options.constrain_to_axis && settings_.mode != DragMode::turntable;  // its axes are fixed
   if (constrained_) {
     const glm::vec3 axes[3] = {frame_to_camera({1, 0, 0}, q_press_, settings_.frame),
                                frame_to_camera({0, 1, 0}, q_press_, settings_.frame),
@@ -153,6 +154,8 @@ bool Trackball::press(glm::vec2 px, PressOptions options, double t_s) {
     locked_axis_ = constraint_axis_;
     locked_axis_camera_ = axes[nearest];
   }
+  turntable_yaw_rad_ = turntable_pitch_rad_ = 0.0f;
+  turntable_elevation0_rad_ = turntable_elevation_rad(q_, world_from_camera_, settings_.up_axis);
   history_.clear();
   history_.add(t_s, q_);
   reference_ = q_;
@@ -162,8 +165,13 @@ bool Trackball::press(glm::vec2 px, PressOptions options, double t_s) {
 
 bool Trackball::move(glm::vec2 px, double t_s) {
   if (!dragging_) return false;
-  last_px_ = px;
   const glm::quat before = q_;
+  if (settings_.mode == DragMode::turntable) {
+    turntable_move(px);
+    history_.add(t_s, q_);
+    return !same(before, q_);
+  }
+  last_px_ = px;
   const glm::vec3 p = surface_point(px);
   const bool skip = settings_.skip_back_transform;
   // With the back-transform skipped, the right rotation is followed alongside (first, so that the lock
@@ -184,17 +192,45 @@ bool Trackball::move(glm::vec2 px, double t_s) {
   return !same(before, q_);
 }
 
+// The pointer's motion in ball radii (y up) turns the accumulated yaw and pitch; the elevation stays within
+// [-90, 90] degrees when clamped (or, pressed outside it, moves only back towards it).
+void Trackball::turntable_move(glm::vec2 px) {
+  const glm::vec2 d = window_to_ball(px, ball_) - window_to_ball(last_px_, ball_);
+  last_px_ = px;
+  const float k = k_turntable_rad_per_radius * settings_.gain;
+  turntable_yaw_rad_ += d.x * k;
+  const float e0 = turntable_elevation0_rad_;
+  float e = e0 + turntable_pitch_rad_ - d.y * k;  // dragging up tips the top away from the viewer
+  if (settings_.clamp_elevation) {
+    const float quarter = k_turntable_rad_per_radius;
+    const float now = e0 + turntable_pitch_rad_;
+    e = std::clamp(e, std::min(-quarter, now), std::max(quarter, now));
+  }
+  turntable_pitch_rad_ = e - e0;
+  p_from_ = p_now_ = surface_point(px);
+  q_ = unit(
+      turntable_rotation(q_press_, world_from_camera_, settings_.up_axis, turntable_yaw_rad_, turntable_pitch_rad_));
+}
+
 bool Trackball::release(glm::vec2 px, double t_s) {
   if (!dragging_) return false;
   const bool changed = px != last_px_ ? move(px, t_s) : false;
-  const RotationFrame frame = settings_.frame;
+  const bool turntable = settings_.mode == DragMode::turntable;
+  const RotationFrame frame = turntable ? RotationFrame::object : settings_.frame;
   AngularVelocity w = history_.velocity(t_s, spin_window_s, frame);
+  if (turntable) {  // the table keeps turning about the up axis; a spin about any other axis would roll
+    const glm::vec3 up = up_vector(settings_.up_axis);
+    const float along = glm::dot(w.axis, up);
+    w.axis = along < 0.0f ? -up : up;
+    w.speed_rad_s *= std::fabs(along);
+  }
   const bool was_locked = locked_;
   const glm::vec3 locked_axis = locked_axis_;
   end_drag();
 
   const double max_rad_s = radians(settings_.max_spin_deg_s);
-  if (settings_.spin && w.speed_rad_s > k_spin_stop_rad_s && max_rad_s > 0.0) {
+  const double flick_rad_s = std::max(k_spin_stop_rad_s, double(radians(settings_.flick_min_deg_s)));
+  if (settings_.spin && w.speed_rad_s > flick_rad_s && max_rad_s > 0.0) {
     spinning_ = true;
     spin_frame_ = frame;
     // A locked drag spins about its exact axis (the measured one carries rounding).
@@ -328,10 +364,23 @@ bool Trackball::redo() {
 }
 
 void Trackball::snap_to_nearest_canonical(double t_s) {
+  settle();
+  animate_to(nearest_canonical_orientation(q_), t_s);
+}
+
+void Trackball::turn_upright(double t_s) {
+  settle();
+  animate_to(unit(upright_orientation(q_, world_from_camera_, settings_.up_axis)), t_s);
+}
+
+// Before a new animation: a drag ends (its undo step kept), an animation jumps to its end, spin stops.
+void Trackball::settle() {
   if (dragging_) end_drag();
   if (animating_) q_ = snap_to_;
   stop_motion();
-  const glm::quat target = nearest_canonical_orientation(q_);
+}
+
+void Trackball::animate_to(const glm::quat& target, double t_s) {
   if (same(target, q_) || same(-target, q_)) return;
   push_undo(q_);
   snap_from_ = q_;

@@ -88,6 +88,9 @@ class Trackball {
   // Slerps to the nearest of the 24 axis-aligned orientations over snap_duration_s (one undo step); the
   // end orientation is exactly that canonical one.
   void snap_to_nearest_canonical(double t_s);
+  // Slerps, the same way, to the nearest orientation whose up axis (settings().up_axis) is vertical on
+  // screen: upright_orientation() of turntable.h, one undo step.
+  void turn_upright(double t_s);
 
   // --- State for overlays and STATE.json ---
   bool dragging() const { return dragging_; }
@@ -114,6 +117,9 @@ class Trackball {
   void end_drag();
   void stop_motion();
   void push_undo(const glm::quat& before);
+  void settle();
+  void animate_to(const glm::quat& target, double t_s);
+  void turntable_move(glm::vec2 px);
 
   TrackballSettings settings_;
   glm::vec2 window_size_{0.0f};
@@ -138,6 +144,10 @@ class Trackball {
   glm::vec3 locked_axis_{1.0f, 0.0f, 0.0f};      // frame coordinates
   glm::vec3 locked_axis_camera_{1.0f, 0.0f, 0.0f};
   MotionHistory history_;
+  // Turntable drag: the turns so far about the up axis and the camera's x axis, and the press elevation.
+  float turntable_yaw_rad_ = 0.0f;
+  float turntable_pitch_rad_ = 0.0f;
+  float turntable_elevation0_rad_ = 0.0f;
   glm::quat reference_{1.0f, 0.0f, 0.0f, 0.0f};  // the drag done right (skip_back_transform)
   bool reference_valid_ = false;
 

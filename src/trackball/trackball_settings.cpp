@@ -17,6 +17,7 @@ Expected<void> validate(const TrackballSettings& s) {
   if (!in_range(s.max_spin_deg_s, 0.0f, 100000.0f)) return refuse("max_spin_deg_s must be in [0, 100000]");
   if (!in_range(s.snap_deg, 0.0f, 45.0f)) return refuse("snap_deg must be in [0, 45] degrees");
   if (!in_range(s.snap_duration_s, 0.0f, 60.0f)) return refuse("snap_duration_s must be in [0, 60] seconds");
+  if (!in_range(s.flick_min_deg_s, 0.0f, 100000.0f)) return refuse("flick_min_deg_s must be in [0, 100000]");
   return {};
 }
 
@@ -40,7 +41,14 @@ const char* angle_rule_label(const TrackballSettings& s) {
   return name_of(s.angle);
 }
 
-const char* name_of(DragMode mode) { return mode == DragMode::absolute ? "absolute" : "incremental"; }
+const char* name_of(DragMode mode) {
+  switch (mode) {
+    case DragMode::absolute: return "absolute";
+    case DragMode::incremental: return "incremental";
+    case DragMode::turntable: return "turntable";
+  }
+  return "absolute";
+}
 const char* name_of(ArcAngle angle) { return angle == ArcAngle::single ? "single" : "doubled"; }
 const char* name_of(ProjectionSurface surface) {
   switch (surface) {
@@ -52,10 +60,12 @@ const char* name_of(ProjectionSurface surface) {
 }
 const char* name_of(BallShape ball) { return ball == BallShape::circle ? "circle" : "ellipse"; }
 const char* name_of(RotationFrame frame) { return frame == RotationFrame::world ? "world" : "object"; }
+const char* name_of(UpAxis up) { return up == UpAxis::y ? "y" : "z"; }
 
 std::optional<DragMode> parse_drag_mode(std::string_view name) {
   if (name == "absolute") return DragMode::absolute;
   if (name == "incremental") return DragMode::incremental;
+  if (name == "turntable") return DragMode::turntable;
   return std::nullopt;
 }
 std::optional<ArcAngle> parse_arc_angle(std::string_view name) {
@@ -77,6 +87,16 @@ std::optional<BallShape> parse_ball_shape(std::string_view name) {
 std::optional<RotationFrame> parse_rotation_frame(std::string_view name) {
   if (name == "world") return RotationFrame::world;
   if (name == "object") return RotationFrame::object;
+  return std::nullopt;
+}
+
+}  // namespace qv
+
+namespace qv {
+
+std::optional<UpAxis> parse_up_axis(std::string_view name) {
+  if (name == "y") return UpAxis::y;
+  if (name == "z") return UpAxis::z;
   return std::nullopt;
 }
 

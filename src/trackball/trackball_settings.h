@@ -10,12 +10,15 @@
 #include "error/error.h"
 #include "trackball/drag_rotation.h"
 #include "trackball/projection_surface.h"
+#include "trackball/turntable.h"
 
 namespace qv {
 
 // absolute: rotation(p_press -> p_now) * q_press, path independent.
 // incremental: rotation(p_prev -> p_now) accumulated event by event, path dependent.
-enum class DragMode { absolute, incremental };
+// turntable: no ball; horizontal motion about the model's up axis, vertical about the camera's x axis
+// (turntable.h), never rolling.
+enum class DragMode { absolute, incremental, turntable };
 
 // circle: one radius, a fraction of the shorter window side, so equal drags give equal angles in every
 // direction. ellipse: x and y normalised by the width and height separately (the lecture's (G. Zachmann, "Rotationen",
@@ -46,6 +49,11 @@ struct TrackballSettings {
   // In the object frame the model then turns about the wrong axis; the Trackball follows the right one
   // alongside (Trackball::back_transformed_reference).
   bool skip_back_transform = false;
+
+  // --- Turntable (DragMode::turntable) and inertia ---
+  UpAxis up_axis = UpAxis::y;    // the model's axis that stays vertical on screen (also the upright action's)
+  bool clamp_elevation = true;   // the up axis stops pointing at or away from the viewer (no going over the top)
+  float flick_min_deg_s = 0.0f;  // a release slower than this does not spin; 0 = any motion in the last 0.1 s
 };
 
 // The lecture's (G. Zachmann, "Rotationen", Computer-Graphik I, University of Bremen) trackball: the plain
@@ -57,16 +65,18 @@ TrackballSettings lecture_trackball_settings();
 Expected<void> validate(const TrackballSettings& settings);
 
 // Names as written in event scripts and STATE.json.
-const char* name_of(DragMode mode);              // "absolute", "incremental"
+const char* name_of(DragMode mode);              // "absolute", "incremental", "turntable"
 const char* name_of(ArcAngle angle);             // "single", "doubled"
 const char* name_of(ProjectionSurface surface);  // "sphere", "bell", "arcball"
 const char* name_of(BallShape ball);             // "circle", "ellipse"
 const char* name_of(RotationFrame frame);        // "world", "object"
+const char* name_of(UpAxis up);                  // "y", "z"
 std::optional<DragMode> parse_drag_mode(std::string_view name);
 std::optional<ArcAngle> parse_arc_angle(std::string_view name);
 std::optional<ProjectionSurface> parse_projection_surface(std::string_view name);
 std::optional<BallShape> parse_ball_shape(std::string_view name);
 std::optional<RotationFrame> parse_rotation_frame(std::string_view name);
+std::optional<UpAxis> parse_up_axis(std::string_view name);
 
 // The angle rule actually used: the arcball surface always uses Shoemake's doubled angle.
 inline ArcAngle effective_arc_angle(const TrackballSettings& s) {

@@ -82,7 +82,7 @@ struct PanelOutput {
   std::optional<glm::quat> orientation;  // set the trackball's orientation
   bool orientation_step = false;         // ... as one undo step (Enter, a button) rather than live (a slider)
   bool trackball_changed = false;        // PanelContext::trackball was edited and validates
-  bool undo = false, redo = false, reset = false, snap = false;
+  bool undo = false, redo = false, reset = false, snap = false, upright = false;
   std::optional<std::string> open_path;  // open this model
   bool reload = false;
   std::optional<int> camera;  // look through ModelInfo::cameras[*camera], -1 the framing
@@ -105,7 +105,7 @@ struct PanelOutput {
   void clear() {
     orientation.reset();
     orientation_step = false;
-    trackball_changed = undo = redo = reset = snap = reload = hide_model = animating = gimbal_view = false;
+    trackball_changed = undo = redo = reset = snap = upright = reload = hide_model = animating = gimbal_view = false;
     lecture_view = false;
     model_frame = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     open_path.reset();

@@ -28,6 +28,16 @@ const char* axis_name(glm::vec3 a) {
   return m.y >= m.z ? "y" : "z";
 }
 
+// The turntable's own settings, indented under the variant.
+bool draw_turntable_settings(TrackballSettings& s) {
+  ImGui::Indent();
+  bool changed = enum_combo("up axis", s.up_axis, {UpAxis::y, UpAxis::z});
+  changed |= ImGui::Checkbox("clamp elevation", &s.clamp_elevation);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the up axis stops at the view direction: no going over the top");
+  ImGui::Unindent();
+  return changed;
+}
+
 }  // namespace
 
 void draw_trackball_panel(PanelContext& context, TrackballLessonState& lessons, PanelOutput& out) {
@@ -35,9 +45,12 @@ void draw_trackball_panel(PanelContext& context, TrackballLessonState& lessons, 
   ViewerSettings& viewer = *context.viewer;
   bool changed = draw_lecture_trackball_button(s);
 
-  changed |= enum_combo("variant", s.mode, {DragMode::absolute, DragMode::incremental});
+  changed |= enum_combo("variant", s.mode, {DragMode::absolute, DragMode::incremental, DragMode::turntable});
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("absolute: from the press point, path independent\nincremental: event by event, path dependent");
+    ImGui::SetTooltip(
+        "absolute: from the press point, path independent\nincremental: event by event, path dependent\n"
+        "turntable: left-right about the up axis, up-down about the screen's horizontal; never rolls");
+  if (s.mode == DragMode::turntable) changed |= draw_turntable_settings(s);
   changed |= enum_combo("surface", s.surface,
                         {ProjectionSurface::sphere, ProjectionSurface::bell, ProjectionSurface::arcball});
   ImGui::BeginDisabled(s.surface == ProjectionSurface::arcball);
@@ -59,6 +72,8 @@ void draw_trackball_panel(PanelContext& context, TrackballLessonState& lessons, 
   ImGui::BeginDisabled(!s.spin);
   changed |= value_slider("half-life", &s.spin_half_life_s, 0.0f, 5.0f, NumberKind::fraction, "s", "constant");
   changed |= value_slider("max spin", &s.max_spin_deg_s, 10.0f, 2000.0f, NumberKind::whole, "deg/s");
+  changed |= value_slider("flick threshold", &s.flick_min_deg_s, 0.0f, 360.0f, NumberKind::whole, "deg/s", "any");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("a release turning slower than this does not spin");
   ImGui::EndDisabled();
 
   ImGui::Separator();
@@ -96,6 +111,9 @@ void draw_trackball_panel(PanelContext& context, TrackballLessonState& lessons, 
   ImGui::SameLine();
   if (ImGui::Button("Snap")) out.snap = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("slerp to the nearest of the 24 axis-aligned orientations");
+  ImGui::SameLine();
+  if (ImGui::Button("Upright")) out.upright = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("T: the nearest orientation whose up axis is vertical (no roll)");
   if (st.spinning) {
     ImGui::SameLine();
     ImGui::Text("spin %s deg/s", format_number(st.spin_speed_deg_s, NumberKind::whole).c_str());

@@ -16,6 +16,7 @@ enum class ViewerAction {
   undo,
   redo,
   snap_canonical,
+  upright,
   view_front,
   view_back,
   view_left,

@@ -51,6 +51,7 @@ void Viewer::perform(ViewerAction action, double t_s) {
     case A::undo: trackball_.undo(); break;
     case A::redo: trackball_.redo(); break;
     case A::snap_canonical: trackball_.snap_to_nearest_canonical(t_s); break;
+    case A::upright: trackball_.turn_upright(t_s); break;
     case A::view_front: set_view(glm::quat(1, 0, 0, 0)); break;
     case A::view_back: set_view(view_orientation({0, 0, -1}, {0, 1, 0})); break;
     case A::view_right: set_view(view_orientation({1, 0, 0}, {0, 1, 0})); break;
@@ -58,7 +59,9 @@ void Viewer::perform(ViewerAction action, double t_s) {
     case A::view_top: set_view(view_orientation({0, 1, 0}, {0, 0, -1})); break;
     case A::view_bottom: set_view(view_orientation({0, -1, 0}, {0, 0, 1})); break;
     case A::cycle_mode:
-      s.mode = s.mode == DragMode::absolute ? DragMode::incremental : DragMode::absolute;
+      s.mode = s.mode == DragMode::absolute      ? DragMode::incremental
+               : s.mode == DragMode::incremental ? DragMode::turntable
+                                                 : DragMode::absolute;
       settings_changed = true;
       break;
     case A::cycle_angle_rule:
@@ -144,7 +147,9 @@ std::string Viewer::action_state(ViewerAction action) const {
   const TrackballSettings& s = trackball_.settings();
   char buf[48];
   switch (action) {
-    case A::cycle_mode: return s.mode == DragMode::absolute ? "absolute" : "incremental";
+    case A::cycle_mode:
+      if (s.mode != DragMode::turntable) return name_of(s.mode);
+      return std::string("turntable, up ") + name_of(s.up_axis) + (s.clamp_elevation ? ", clamped" : "");
     case A::cycle_angle_rule: return angle_rule_label(s);
     case A::cycle_surface:
       return s.surface == ProjectionSurface::sphere ? "sphere"

@@ -256,6 +256,7 @@ void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput
   if (out.redo) key("y", Modifiers{false, true, false});
   if (out.reset) key("r");
   if (out.snap) key("s");
+  if (out.upright) key("t");
   if (out.reload) key("f5");
   if (out.camera) {
     // As the key C steps: the framing, then each placed camera; pressed as many times as it takes.

@@ -1,5 +1,6 @@
 # Event scripts: the format, the recorder and the replay through Viewer::handle; STATE.json.
 add_executable(scripts_tests ${CMAKE_CURRENT_SOURCE_DIR}/event_script_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/one_truth_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/turntable_script_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/script_replay_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/trajectory_trace_test.cpp)
 target_include_directories(scripts_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/image)
 target_link_libraries(scripts_tests PRIVATE scripts GTest::gtest_main)

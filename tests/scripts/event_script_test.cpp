@@ -229,7 +229,7 @@ TEST(EventScript, BadInputNamesTheLine) {
   EXPECT_EQ(error_of(ok + "{\"t\":1,\"event\":\"move\",\"x\":1,\"y\":2,\"z\":3}"),
             "line 2: unknown field \"z\" in a move event");
   EXPECT_EQ(error_of("{\"t\":0,\"event\":\"set\",\"variant\":\"relative\"}"),
-            "line 1: bad variant \"relative\" (one of absolute, incremental)");
+            "line 1: bad variant \"relative\" (one of absolute, incremental, turntable)");
   EXPECT_EQ(error_of("{\"t\":0,\"event\":\"set\",\"gain\":1000}"), "line 1: gain must be in [0.01, 100]");
   EXPECT_EQ(error_of("{\"t\":0,\"event\":\"set\",\"spin\":1}"), "line 1: \"spin\" must be true or false, not number");
   EXPECT_EQ(error_of("{\"t\":0,\"event\":\"set\",\"speed\":1}"), "line 1: unknown setting \"speed\" in a set event");

@@ -258,6 +258,7 @@ TEST_F(ViewerTest, EveryKeyInTheTableActs) {
         EXPECT_LT(degrees_between(now, glm::angleAxis(glm::radians(40.0f), glm::vec3(0, 0, 1))), 1e-4f);
         break;
       case A::snap_canonical: EXPECT_EQ(now, glm::quat(1, 0, 0, 0)); break;  // 40 deg about z snaps back
+      case A::upright: EXPECT_LT(degrees_between(now, glm::quat(1, 0, 0, 0)), 1e-3f); break;  // 40 deg roll undone
       case A::view_front: EXPECT_EQ(now, glm::quat(1, 0, 0, 0)); break;
       case A::view_back: EXPECT_NEAR(degrees_between(now, glm::quat(1, 0, 0, 0)), 180.0f, 1e-3f); break;
       case A::view_right:
