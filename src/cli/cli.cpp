@@ -12,6 +12,7 @@
 #include "cli/render_command.h"
 #include "cli/rotation_command.h"
 #include "cli/standard_streams.h"
+#include "cli/trackball_lab_command.h"
 #include "text/printable.h"
 
 namespace qv {
@@ -23,6 +24,7 @@ int dispatch(const std::string& command, const std::vector<std::string>& rest) {
   if (command == "info") return run_info_command(rest, std::cout, std::cerr);
   if (command == "generate") return run_generate_command(rest, std::cout, std::cerr);
   if (command == "compare") return run_compare_command(rest, std::cout, std::cerr);
+  if (command == "trackball-lab") return run_trackball_lab_command(rest, std::cout, std::cerr);
   std::cerr << "quatview: unknown command " << quoted_printable(command) << " (see quatview --help)\n";
   return 2;
 }
@@ -51,7 +53,8 @@ int run_cli(int argc, char** argv) {
 bool is_subcommand(int argc, char** argv) {
   if (argc < 2) return false;
   std::string first = argv[1];
-  return first == "render" || first == "rotation" || first == "info" || first == "generate" || first == "compare";
+  return first == "render" || first == "rotation" || first == "info" || first == "generate" || first == "compare" ||
+         first == "trackball-lab";
 }
 
 }  // namespace qv

@@ -49,6 +49,7 @@ std::string window_usage() {
          "  info       describe a glTF file\n"
          "  generate   write the bundled model or a test mesh as .glb\n"
          "  compare    compare a picture with a reference PNG (docs/testing-your-models.md)\n"
+         "  trackball-lab  one pointer path through every trackball variant, measured (docs/trackball-lab.md)\n"
          "\n"
          "exit status: 0 success, 1 no display or no OpenGL, 2 bad arguments or input, 3 an output could not be\n"
          "written, 4 a comparison (compare, render --reference or --reference-trace) found a difference\n";

@@ -39,3 +39,12 @@ add_test(NAME cli.docs_testing_your_models
          COMMAND ${QUATVIEW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs_example_test.py ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:quatview> ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND})
 set_tests_properties(cli.docs_testing_your_models PROPERTIES LABELS cli ENVIRONMENT QUATVIEW_GL_CHECKS=1)
+
+# quatview trackball-lab as a user runs it: the table for every named path, JSON, bad input, --out.
+add_executable(trackball_lab_cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/trackball_lab_cli_test.cpp
+               ${PROJECT_SOURCE_DIR}/tests/hostile/run_process.cpp)
+target_include_directories(trackball_lab_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hostile)
+target_link_libraries(trackball_lab_cli_tests PRIVATE image json GTest::gtest_main)
+target_compile_definitions(trackball_lab_cli_tests PRIVATE QUATVIEW_BINARY="$<TARGET_FILE:quatview>")
+add_dependencies(trackball_lab_cli_tests quatview)
+gtest_discover_tests(trackball_lab_cli_tests PROPERTIES LABELS cli ENVIRONMENT QUATVIEW_GL_CHECKS=1 DISCOVERY_TIMEOUT 60)
