@@ -30,7 +30,7 @@ void radial(std::vector<glm::vec2>& out, glm::vec2 centre, int length_px) {
 
 }  // namespace
 
-bool PointerPath::closed() const { return points.size() >= 2 && glm::length(points.back() - points.front()) <= 0.5f; }
+bool PointerPath::closed() const { return points.size() >= 2 && glm::length(points.back() - points.front()) <= 3.0f; }
 
 const char* name_of(NamedPath path) {
   for (const PathName& n : k_names)

@@ -50,11 +50,13 @@ double twist_about_view_deg(const glm::quat& q) {
   return a;
 }
 
-LabMeasures measure(const LabVariant& variant, const PointerPath& path) {
+LabMeasures measure(const LabVariant& variant, const PointerPath& path, const glm::quat& start) {
   LabMeasures m;
   m.variant = variant;
   Trackball tb = lab_trackball(variant.settings, path.window);
-  glm::quat previous = tb.orientation();
+  tb.set_orientation(start);
+  const glm::quat from = tb.orientation();  // renormalised
+  glm::quat previous = from;
   tb.press(path.points.front(), {}, 0.0);
   for (std::size_t i = 1; i < path.points.size(); ++i) {
     tb.move(path.points[i], 0.001 * double(i));
@@ -63,13 +65,14 @@ LabMeasures measure(const LabVariant& variant, const PointerPath& path) {
   }
   tb.release(path.points.back(), 0.001 * double(path.points.size()));
   m.end = tb.orientation();
+  const glm::quat net = glm::normalize(m.end * glm::conjugate(from));
   if (path.closed()) {
-    m.closed_loop_deg = degrees_between(glm::quat(1, 0, 0, 0), m.end);
-    m.roll_deg = twist_about_view_deg(m.end);
+    m.closed_loop_deg = degrees_between(glm::quat(1, 0, 0, 0), net);
+    m.roll_deg = twist_about_view_deg(net);
   }
   const glm::vec3 grabbed = ball_direction(tb, path.points.front());
   const glm::vec3 under_cursor = ball_direction(tb, path.points.back());
-  const glm::vec3 moved = m.end * grabbed;
+  const glm::vec3 moved = net * grabbed;
   m.follow_deg =
       std::atan2(double(glm::length(glm::cross(moved, under_cursor))), double(glm::dot(moved, under_cursor))) *
       k_deg_per_rad;
@@ -115,11 +118,12 @@ std::vector<LabVariant> lab_variants(float radius_fraction) {
   return out;
 }
 
-LabResult run_trackball_lab(const PointerPath& path, float radius_fraction) {
+LabResult run_trackball_lab(const PointerPath& path, float radius_fraction, const glm::quat& start) {
   LabResult result;
   result.path = path;
   result.radius_fraction = radius_fraction;
-  for (const LabVariant& v : lab_variants(radius_fraction)) result.variants.push_back(measure(v, path));
+  result.start = start;
+  for (const LabVariant& v : lab_variants(radius_fraction)) result.variants.push_back(measure(v, path, start));
   return result;
 }
 

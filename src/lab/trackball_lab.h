@@ -1,8 +1,9 @@
 // trackball_lab.h: one pointer path replayed through every trackball variant (each surface x single /
 // doubled angle x absolute / incremental, and the turntable) by the real Trackball, with the measures of
 // Henriksen, Sporring and Hornbæk, "Virtual Trackballs Revisited" (IEEE TVCG 10(2):206-216, 2004). The
-// camera is the identity, every replay starts at the identity orientation, spin and snapping are off.
-// Angles in degrees at this edge.
+// camera is the identity, every replay starts at the same orientation (the identity unless given), spin
+// and snapping are off; the measures are of the net rotation end * conj(start). Angles in degrees at this
+// edge.
 #pragma once
 
 #include <optional>
@@ -39,11 +40,14 @@ struct LabMeasures {
 struct LabResult {
   PointerPath path;
   float radius_fraction = 0.8f;
+  glm::quat start{1.0f, 0.0f, 0.0f, 0.0f};
   std::vector<LabMeasures> variants;
 };
 
-// Replays `path` through every variant. Precondition: path.points.size() >= 2, a positive window.
-LabResult run_trackball_lab(const PointerPath& path, float radius_fraction);
+// Replays `path` through every variant from the unit orientation `start`. Precondition:
+// path.points.size() >= 2, a positive window.
+LabResult run_trackball_lab(const PointerPath& path, float radius_fraction,
+                            const glm::quat& start = glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
 
 // The angle per pixel (degrees) of a one-pixel drag from px, the mean of the horizontal and the
 // vertical one, for the settings in a window of the given size.

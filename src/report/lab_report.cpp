@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "lab/lab_format.h"
+
 namespace qv {
 namespace {
 
@@ -13,13 +15,6 @@ void optional_number(JsonWriter& json, const char* key, const std::optional<doub
     json.value(*v);
   else
     json.null();
-}
-
-std::string cell(const std::optional<double>& v, const char* format) {
-  if (!v) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, format, *v + 0.0);  // + 0.0: no "-0.00"
-  return buf == std::string("-0.00") ? "0.00" : buf;
 }
 
 }  // namespace
@@ -68,9 +63,9 @@ void write_lab_table(std::ostream& out, const LabResult& r) {
   out << line;
   for (const LabMeasures& m : r.variants) {
     std::snprintf(line, sizeof line, "%-28s %15s %12s %11s %9s %10s\n", m.variant.name.c_str(),
-                  cell(m.closed_loop_deg, "%.2f").c_str(), cell(m.rim_jump_deg, "%.2f").c_str(),
-                  cell(m.homogeneity, "%.3f").c_str(), cell(m.roll_deg, "%.2f").c_str(),
-                  cell(m.follow_deg, "%.2f").c_str());
+                  format_lab_value(m.closed_loop_deg, 2).c_str(), format_lab_value(m.rim_jump_deg, 2).c_str(),
+                  format_lab_value(m.homogeneity, 3).c_str(), format_lab_value(m.roll_deg, 2).c_str(),
+                  format_lab_value(m.follow_deg, 2).c_str());
     out << line;
   }
 }

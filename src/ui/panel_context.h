@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "lab/drag_record.h"
 #include "trackball/trackball_settings.h"
 #include "ui/viewer_settings.h"
 #include "ui/world_segment.h"
@@ -70,12 +71,13 @@ struct PanelContext {
   TrackballStatus trackball_status;
   ViewerSettings* viewer = nullptr;  // edited in place (required)
   ModelInfo model;
-  glm::vec3 pivot{0.0f};           // the rotation centre, world units
-  float dt_s = 0.0f;               // since the last frame (animation)
-  float frame_ms = 0.0f;           // the frame-time readout
-  float content_scale = 1.0f;      // HiDPI: 1 or 2 (fonts and panel widths scale)
-  bool gimbal_panel_open = false;  // set by draw_panels: the rings show only then
-  float viewport_aspect = 1.0f;    // set by draw_panels: the 3D viewport's width / height
+  glm::vec3 pivot{0.0f};               // the rotation centre, world units
+  float dt_s = 0.0f;                   // since the last frame (animation)
+  float frame_ms = 0.0f;               // the frame-time readout
+  float content_scale = 1.0f;          // HiDPI: 1 or 2 (fonts and panel widths scale)
+  bool gimbal_panel_open = false;      // set by draw_panels: the rings show only then
+  float viewport_aspect = 1.0f;        // set by draw_panels: the 3D viewport's width / height
+  const LabDrag* last_drag = nullptr;  // the last trackball drag (the viewer's), for the lab; null: none yet
 };
 
 struct PanelOutput {

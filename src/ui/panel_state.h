@@ -15,6 +15,7 @@
 #include "ui/euler_demo.h"
 #include "ui/gimbal_presets.h"
 #include "ui/interpolation_player.h"
+#include "ui/lab_section.h"
 #include "ui/panel_layout.h"
 #include "ui/quaternion_calculator.h"
 #include "ui/quaternion_space_panel.h"
@@ -95,6 +96,7 @@ struct ModelPanelState {
 struct PanelState {
   int convention_index = 0;  // into all_euler_conventions(); shared by every panel
   TrackballLessonState trackball_lessons;
+  LabSectionState lab;
   OrientationPanelState orientation;
   GimbalPanelState gimbal;
   InterpolationPanelState interpolation;

@@ -8,6 +8,7 @@
 #include "ui/drift_panel.h"
 #include "ui/gimbal_panel.h"
 #include "ui/interpolation_panel.h"
+#include "ui/lab_section.h"
 #include "ui/model_panel.h"
 #include "ui/orientation_panel.h"
 #include "ui/panel_layout.h"
@@ -65,7 +66,10 @@ void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
     if (windows.open()) contents();
     windows.end();
   };
-  panel(trackball, [&] { draw_trackball_panel(context, state.trackball_lessons, out); });
+  panel(trackball, [&] {
+    draw_trackball_panel(context, state.trackball_lessons, out);
+    draw_lab_section(context, state.lab);
+  });
   panel(orientation, [&] { draw_orientation_panel(context, state, out); });
   panel(gimbals, [&] { draw_gimbal_panel(context, state, out); });
   panel(interpolation, [&] { draw_interpolation_panel(context, state, out); });

@@ -161,6 +161,8 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
         // A press stops a spin: the picture changes only if it was moving.
         bool was_moving = trackball_.spinning() || trackball_.snapping();
         trackball_.press(px, PressOptions{e.mods.shift}, e.time_s);
+        if (trackball_.dragging())
+          drag_record_.press(px, trackball_.viewport(), trackball_.ball(), trackball_.orientation());
         dirty_ = was_moving || settings_.show_overlay;  // the overlay shows the drag's start
       } else {
         begin_pan(px);
@@ -173,8 +175,9 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
         glm::vec2 pan = pan_start_ + glm::vec2(-delta.x, delta.y);
         dirty_ = pan != camera_state_.pan;
         camera_state_.pan = pan;
-      } else if (trackball_.move(px, e.time_s)) {
-        dirty_ = true;
+      } else {
+        if (trackball_.dragging()) drag_record_.move(px);
+        if (trackball_.move(px, e.time_s)) dirty_ = true;
       }
       break;
     case InputEvent::Type::release:
@@ -182,6 +185,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
         panning_ = false;
       } else if (e.button == MouseButton::left && trackball_.dragging()) {
         trackball_.release(px, e.time_s);
+        drag_record_.release(px);
         dirty_ = true;  // the drag's overlay goes; a flick starts a spin
       }
       break;

@@ -16,6 +16,7 @@
 
 #include "gltf/load_model.h"
 #include "input/input_event.h"
+#include "lab/drag_record.h"
 #include "render/draw_region.h"
 #include "render/gpu_mesh.h"
 #include "render/line_renderer.h"
@@ -177,6 +178,8 @@ class Viewer {
   // --- State the panels read and edit ---
   Trackball& trackball() { return trackball_; }
   const Trackball& trackball() const { return trackball_; }
+  // The last left-button trackball drag (press to release), as the lab replays it.
+  const std::optional<LabDrag>& last_drag() const { return drag_record_.last(); }
   ViewerSettings& settings() { return settings_; }
   CameraState& camera_state() { return camera_state_; }
   const CameraView& camera_view() const { return camera_view_; }
@@ -226,6 +229,7 @@ class Viewer {
                     const glm::mat4& view_projection);
 
   Trackball trackball_;
+  DragRecord drag_record_;  // the last drag, for the lab
   ViewerSettings settings_;
   CameraState camera_state_;
   CameraView camera_view_;

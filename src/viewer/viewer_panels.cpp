@@ -179,6 +179,7 @@ void fill_panel_context(Viewer& viewer, float dt_s, PanelContext& c) {
   st.reference = tb.back_transformed_reference();
   st.camera_unturned = viewer.view_tilt() == glm::quat(1.0f, 0.0f, 0.0f, 0.0f) && viewer.camera_state().file_camera < 0;
   c.viewer = &viewer.settings();
+  c.last_drag = viewer.last_drag() ? &*viewer.last_drag() : nullptr;
 
   ModelInfo& m = c.model;
   const ModelSummary& summary = viewer.model_summary();

@@ -4,6 +4,7 @@
 // single-angle circle of radius rho < r / sqrt(2) leaves 2 pi (1 - sqrt(1 - rho^2 / r^2)) about the view
 // axis (Henriksen, Sporring, Hornbæk 2004); the rim jumps of 1-pixel steps across the silhouette.
 #include "lab/trackball_lab.h"
+#include "lab/lab_format.h"
 
 #include <cmath>
 #include <string>
@@ -145,6 +146,20 @@ TEST(TrackballLab, RefusesBadSizesAndUnknownNames) {
   EXPECT_FALSE(parse_named_path("square").has_value());
   for (const char* name : {"line", "circle", "loop-back", "rim-crossing", "spiral"})
     EXPECT_EQ(std::string(name_of(*parse_named_path(name))), name);
+}
+
+}  // namespace
+}  // namespace qv
+
+namespace qv {
+namespace {
+
+TEST(LabFormat, FixedDecimalsADashForNothingAndNoNegativeZero) {
+  EXPECT_EQ(format_lab_value(std::nullopt, 2), "-");
+  EXPECT_EQ(format_lab_value(11.4315, 2), "11.43");
+  EXPECT_EQ(format_lab_value(-1e-9, 2), "0.00");
+  EXPECT_EQ(format_lab_value(0.0, 3), "0.000");
+  EXPECT_EQ(format_lab_value(-0.5, 1), "-0.5");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lab/trackball_lab.h"
 #include "math/quaternion.h"
 #include "mesh/shapes.h"
 #include "viewer/key_bindings.h"
@@ -368,6 +369,36 @@ TEST(ViewerCameras, CStepsThroughTheFilesPlacedCamerasAndBack) {
   viewer.handle(turn);
   EXPECT_LT(glm::length(viewer.trackball().orientation() * glm::vec3(1, 0, 0) - glm::vec3(0, 0, -1)), 1e-5f);
   EXPECT_EQ(viewer.camera_state().file_camera, 0);
+}
+
+}  // namespace
+}  // namespace qv
+
+namespace qv {
+namespace {
+
+// The lab replays the last drag as it was made: every event, the ball centred, its radius and the
+// orientation at the press kept; replayed through the lab's variant of the current settings it ends where
+// the viewer ended.
+TEST_F(ViewerTest, TheLastDragIsKeptForTheLab) {
+  EXPECT_FALSE(viewer.last_drag().has_value());
+  drag(60, -40, 12);
+  const glm::quat after_first = q();
+  drag(-30, 25, 8);
+  ASSERT_TRUE(viewer.last_drag().has_value());
+  const LabDrag& d = *viewer.last_drag();
+  EXPECT_EQ(d.path.points.size(), 8u + 2u);  // press, 8 moves, release
+  EXPECT_LT(degrees_between(d.start, after_first), 1e-5f);
+  drag(0, 0, 0);  // a click is no drag: the record stays
+  EXPECT_EQ(viewer.last_drag()->path.points.size(), 10u);
+  const LabResult r = run_trackball_lab(d.path, d.radius_fraction, d.start);
+  const TrackballSettings& s = viewer.trackball().settings();
+  for (const LabMeasures& m : r.variants) {
+    if (m.variant.settings.surface == s.surface && m.variant.settings.angle == s.angle &&
+        m.variant.settings.mode == s.mode) {
+      EXPECT_LT(degrees_between(m.end, q()), 1e-3f) << m.variant.name;
+    }
+  }
 }
 
 }  // namespace
