@@ -79,13 +79,8 @@ void draw_point(ImDrawList* draw, const Balls& b, const glm::dquat& q, ImU32 col
 }
 
 std::string quat_text(const glm::dquat& q) {
-  std::string t = "(";
   const double c[4] = {q.w, q.x, q.y, q.z};
-  for (int n = 0; n < 4; ++n) {
-    if (n) t += ", ";
-    append_number(t, c[n], NumberKind::fraction);
-  }
-  return t + ")";
+  return format_tuple(c, 4, NumberKind::fraction);
 }
 
 }  // namespace
@@ -107,7 +102,7 @@ void update_quaternion_space(const PanelContext& context, QuaternionSpaceState& 
   }
 }
 
-void draw_quaternion_space_panel(const PanelContext& context, PanelState& state) {
+void draw_quaternion_space_panel(const PanelContext& context, PanelState& state, PanelOutput& out) {
   QuaternionSpaceState& s = state.quaternion_space;
   const glm::dquat q(context.orientation);
   ImGui::PushTextWrapPos(0.0f);
@@ -157,6 +152,7 @@ void draw_quaternion_space_panel(const PanelContext& context, PanelState& state)
       s.belt.start = q;
       s.belt.phi_deg = 0.0;
       s.belt.playing = true;
+      out.animating = true;  // the next frame must come without an event to start the turn
     }
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("turn the model twice about the view's vertical, watching q");
