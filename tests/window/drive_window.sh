@@ -87,7 +87,7 @@ case "$scenario" in
     if kill -0 "$pid" 2>/dev/null; then echo "alive after Esc" >> "$out/notes"; fi
     ;;
   type_euler)
-    xdotool mousemove --window "$wid" 135 675 click 1
+    xdotool mousemove --window "$wid" 135 719 click 1
     sleep 0.3
     xdotool key --window "$wid" ctrl+a
     xdotool type --window "$wid" "10, 20, 30"
