@@ -51,10 +51,12 @@ void draw_trackball_panel(PanelContext& context, TrackballLessonState& lessons, 
         "absolute: from the press point, path independent\nincremental: event by event, path dependent\n"
         "turntable: left-right about the up axis, up-down about the screen's horizontal; never rolls");
   if (s.mode == DragMode::turntable) changed |= draw_turntable_settings(s);
+  ImGui::BeginDisabled(s.mode == DragMode::turntable);  // the turntable has no ball surface or angle rule
   changed |= enum_combo("surface", s.surface,
                         {ProjectionSurface::sphere, ProjectionSurface::bell, ProjectionSurface::arcball});
   ImGui::BeginDisabled(s.surface == ProjectionSurface::arcball);
   changed |= enum_combo("angle rule", s.angle, {ArcAngle::single, ArcAngle::doubled});
+  ImGui::EndDisabled();
   ImGui::EndDisabled();
   if (s.surface == ProjectionSurface::arcball && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("%s: the arcball is Shoemake's rule", angle_rule_label(s));
