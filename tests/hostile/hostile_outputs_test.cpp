@@ -75,7 +75,8 @@ class HostileOutputs : public ::testing::Test {
     write_text(file("events.jsonl"), "{\"t\":0,\"event\":\"frame\"}\n");
     write_text(file("panels.ini"), "[Window][Model]\nCollapsed=0\n");
     fs::create_directories(config() + "/quatview");
-    for (const auto& [name, orientation] : {std::pair{"base.png", "axis:0,1,0:0"}, std::pair{"ref.png", "axis:0,1,0:90"}})
+    for (const auto& [name, orientation] :
+         {std::pair{"base.png", "axis:0,1,0:0"}, std::pair{"ref.png", "axis:0,1,0:90"}})
       ASSERT_EQ(run_process("exec " + shell_quote(k_bin) + " render " + shell_quote(file("model.glb")) +
                             " --size 64x64 --orientation " + orientation + " -o " + shell_quote(file(name)))
                     .exit_code,
