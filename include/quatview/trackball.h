@@ -31,7 +31,9 @@ class QUATVIEW_API VirtualTrackball {
  public:
   // absolute: rotation(press point -> current point) * press orientation, path independent.
   // incremental: rotation(previous point -> current point) accumulated event by event.
-  enum class Mode { absolute, incremental };
+  // turntable: horizontal motion turns about the model's up axis, vertical about the screen's horizontal
+  // axis (libigl's two-axis valuator with a fixed up); the model never rolls (surface and angle unused).
+  enum class Mode { absolute, incremental, turntable };
   // single: the arc angle between the two points on the ball; doubled: Shoemake's q = p1 p0*, twice
   // the arc angle, exactly transitive (a closed loop returns to the start).
   enum class ArcAngle { single, doubled };
@@ -44,6 +46,8 @@ class QUATVIEW_API VirtualTrackball {
   // world: the drag rotation is applied last (q = R q, axes fixed to the scene); object: first
   // (q = q R, axes of the model). Snapping, the Shift constraint and spin use this frame's axes.
   enum class RotationFrame { world, object };
+  // The model's axis that the turntable keeps vertical on screen (and turn_upright() makes vertical).
+  enum class UpAxis { y, z };
 
   struct Settings {
     Mode mode = Mode::absolute;
@@ -58,6 +62,9 @@ class QUATVIEW_API VirtualTrackball {
     float snap_deg = 0.0f;          // lock the drag axis to a coordinate axis within this angle; 0 = off; 0-45
     RotationFrame frame = RotationFrame::world;
     float snap_duration_s = 0.25f;  // the slerp of snap_to_nearest_canonical(); 0 = instant; 0-60
+    UpAxis up_axis = UpAxis::y;     // the turntable's up axis
+    bool clamp_elevation = true;    // turntable: the up axis never tips over towards or away from the viewer
+    float flick_min_deg_s = 0.0f;   // a release turning slower than this does not spin; 0 = any motion
   };
 
   // The ball on the window, in window units.
@@ -115,6 +122,9 @@ class QUATVIEW_API VirtualTrackball {
   std::size_t redo_depth() const;
   // Slerps to the nearest of the 24 axis-aligned orientations over snap_duration_s (one undo step).
   void snap_to_nearest_canonical(double t_s);
+  // Slerps the same way to the nearest orientation whose up axis (Settings::up_axis) is vertical on
+  // screen, with no roll (one undo step).
+  void turn_upright(double t_s);
 
   // --- State ---
   bool dragging() const;

@@ -14,7 +14,9 @@ namespace {
 using Public = VirtualTrackball;
 
 // --- One mapping between the public and the internal settings ---
-static_assert(int(Public::Mode::incremental) == int(DragMode::incremental));
+static_assert(int(Public::Mode::incremental) == int(DragMode::incremental) &&
+              int(Public::Mode::turntable) == int(DragMode::turntable));
+static_assert(int(Public::UpAxis::z) == int(UpAxis::z));
 static_assert(int(Public::ArcAngle::doubled) == int(ArcAngle::doubled));
 static_assert(int(Public::Surface::sphere) == int(ProjectionSurface::sphere) &&
               int(Public::Surface::bell) == int(ProjectionSurface::bell) &&
@@ -36,7 +38,10 @@ constexpr TrackballSettings to_internal(const Public::Settings& s) {
   t.snap_deg = s.snap_deg;
   t.frame = static_cast<RotationFrame>(s.frame);
   t.snap_duration_s = s.snap_duration_s;
-  return t;
+  t.up_axis = static_cast<UpAxis>(s.up_axis);
+  t.clamp_elevation = s.clamp_elevation;
+  t.flick_min_deg_s = s.flick_min_deg_s;
+  return t;  // skip_back_transform, a teaching mistake on purpose, stays off
 }
 
 constexpr Public::Settings to_public(const TrackballSettings& t) {
@@ -53,6 +58,9 @@ constexpr Public::Settings to_public(const TrackballSettings& t) {
   s.snap_deg = t.snap_deg;
   s.frame = static_cast<Public::RotationFrame>(t.frame);
   s.snap_duration_s = t.snap_duration_s;
+  s.up_axis = static_cast<Public::UpAxis>(t.up_axis);
+  s.clamp_elevation = t.clamp_elevation;
+  s.flick_min_deg_s = t.flick_min_deg_s;
   return s;
 }
 
@@ -61,7 +69,8 @@ constexpr bool same(const Public::Settings& a, const Public::Settings& b) {
   return a.mode == b.mode && a.angle == b.angle && a.surface == b.surface && a.ball == b.ball &&
          a.radius_fraction == b.radius_fraction && a.gain == b.gain && a.spin == b.spin &&
          a.spin_half_life_s == b.spin_half_life_s && a.max_spin_deg_s == b.max_spin_deg_s && a.snap_deg == b.snap_deg &&
-         a.frame == b.frame && a.snap_duration_s == b.snap_duration_s;
+         a.frame == b.frame && a.snap_duration_s == b.snap_duration_s && a.up_axis == b.up_axis &&
+         a.clamp_elevation == b.clamp_elevation && a.flick_min_deg_s == b.flick_min_deg_s;
 }
 static_assert(same(to_public(TrackballSettings{}), Public::Settings{}),
               "VirtualTrackball::Settings' defaults differ from TrackballSettings'");
@@ -129,6 +138,7 @@ bool VirtualTrackball::redo() { return impl_->trackball.redo(); }
 std::size_t VirtualTrackball::undo_depth() const { return impl_->trackball.undo_depth(); }
 std::size_t VirtualTrackball::redo_depth() const { return impl_->trackball.redo_depth(); }
 void VirtualTrackball::snap_to_nearest_canonical(double t_s) { impl_->trackball.snap_to_nearest_canonical(t_s); }
+void VirtualTrackball::turn_upright(double t_s) { impl_->trackball.turn_upright(t_s); }
 
 bool VirtualTrackball::dragging() const { return impl_->trackball.dragging(); }
 bool VirtualTrackball::spinning() const { return impl_->trackball.spinning(); }

@@ -108,6 +108,28 @@ TEST(TrackballApi, SnapEndsExactlyOnAnAxisAlignedOrientation) {
   EXPECT_EQ(std::abs(trackball.orientation().w), 1.0f);
 }
 
+// The turntable never rolls: after drags in every direction the model's up axis (y), seen on screen
+// (camera = world here), has no sideways part; a quarter of the ball's radius sideways turns about y only.
+TEST(TrackballApi, TheTurntableNeverRollsAndUprightRemovesARoll) {
+  qv::VirtualTrackball::Settings turntable;
+  turntable.mode = qv::VirtualTrackball::Mode::turntable;
+  qv::VirtualTrackball trackball = make(turntable);
+  const glm::vec2 moves[] = {{530, 410}, {250, 180}, {610, 220}, {300, 470}};
+  glm::vec2 from(400, 300);
+  for (const glm::vec2& to : moves) {
+    drag(trackball, from, to);
+    from = to;
+    const glm::vec3 up_on_screen = trackball.orientation() * glm::vec3(0, 1, 0);
+    EXPECT_NEAR(up_on_screen.x, 0.0f, 1e-5f);  // no part along the screen's horizontal: no roll
+  }
+  trackball.set_orientation(glm::angleAxis(0.4f, glm::vec3(0, 0, 1)));  // rolled about the view axis
+  trackball.turn_upright(0.0);
+  trackball.update(1.0);  // past snap_duration_s
+  EXPECT_NEAR((trackball.orientation() * glm::vec3(0, 1, 0)).x, 0.0f, 1e-6f);
+  EXPECT_TRUE(trackball.undo());
+  EXPECT_NEAR(angle_of(trackball.orientation()), 0.4, 1e-6);
+}
+
 TEST(TrackballApi, CopiesAreIndependentAMovedFromOneStillWorks) {
   qv::VirtualTrackball a = make();
   drag(a, {400, 300}, {450, 300});
