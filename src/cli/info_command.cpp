@@ -11,16 +11,20 @@
 #include "gltf/load_model.h"
 #include "json/json_writer.h"
 #include "mesh/mesh_lod.h"
+#include "platform/huge_page_restart.h"
 #include "text/printable.h"
 
 namespace qv {
 namespace {
 
-constexpr const char* kUsage = "usage: quatview info MODEL [--json] [--no-levels]";
+constexpr const char* kUsage = "usage: quatview info MODEL [--json] [--levels]";
 constexpr const char* kOptions =
     "  --json       the same as one JSON object\n"
-    "  --no-levels  do not simplify the mesh for interaction (faster on big models; the interaction line\n"
-    "               then says so)";
+    "  --levels     also build the simplified levels the window draws while the model turns and report them\n"
+    "               on the interaction line (seconds for a million triangles; without it the load alone,\n"
+    "               about as fast as reading the file)\n"
+    "  --no-levels  the default: do not build them (the interaction line says so)";
+constexpr const char* kNoLevelsNote = "not built (quatview info --levels builds them)";
 constexpr const char* kExitStatus =
     "exit status: 0 the model loads, 2 bad arguments or a model that does not load (one line on stderr),\n"
     "3 standard output could not be written";
@@ -180,8 +184,10 @@ void print_text(const std::string& path, const LoadedModel& result, const LodSet
 }  // namespace
 
 int run_info_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  static const ArgumentSpec spec{
-      {{"--json", "", 0, "", ""}, {"--no-levels", "", 0, "", ""}, {"--help", "-h", 0, "", ""}}};
+  static const ArgumentSpec spec{{{"--json", "", 0, "", ""},
+                                  {"--levels", "", 0, "", ""},
+                                  {"--no-levels", "", 0, "", ""},
+                                  {"--help", "-h", 0, "", ""}}};
   const Expected<ParsedArguments> parsed = parse_arguments(args, spec);
   if (!parsed) {
     err << "quatview info: " << parsed.error().message << "\n" << kUsage << "\n";
@@ -199,6 +205,15 @@ int run_info_command(const std::vector<std::string>& args, std::ostream& out, st
     err << kUsage << "\n";
     return 2;
   }
+  if (parsed->has("--levels") && parsed->has("--no-levels")) {
+    err << "quatview info: --levels and --no-levels contradict each other\n" << kUsage << "\n";
+    return 2;
+  }
+  // Arguments are valid and a load is about to allocate: restart once with huge pages (see the header).
+  std::vector<std::string> command_args{"info"};
+  command_args.insert(command_args.end(), args.begin(), args.end());
+  restart_with_huge_pages(command_args);
+
   const std::string& path = parsed->positional[0];
   const bool as_json = parsed->has("--json");
   LoadOptions options;
@@ -220,8 +235,7 @@ int run_info_command(const std::vector<std::string>& args, std::ostream& out, st
     err << "quatview info: " << printable(result.error().message, 1024) << "\n";
     return 2;
   }
-  const LodSet lod =
-      parsed->has("--no-levels") ? LodSet{{}, "not built (--no-levels)"} : build_lod_levels(result->mesh);
+  const LodSet lod = parsed->has("--levels") ? build_lod_levels(result->mesh) : LodSet{{}, kNoLevelsNote};
   if (as_json) {
     print_json(path, *result, lod, out);
   } else {

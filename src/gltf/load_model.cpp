@@ -98,8 +98,8 @@ void summarise_document(const tinygltf::Model& model, ModelSummary* summary) {
 
 // Everything after the bytes are in memory. `file` holds them and is released as soon as tinygltf has
 // copied what it needs, so the file and the output never coexist with tinygltf's copy.
-Expected<LoadedModel> load_bytes(std::vector<std::uint8_t>* file, const std::uint8_t* bytes, std::size_t size,
-                                 const std::string& name, const ModelFolder& folder, const LoadOptions& options) {
+Expected<LoadedModel> load_bytes(FileBytes* file, const std::uint8_t* bytes, std::size_t size, const std::string& name,
+                                 const ModelFolder& folder, const LoadOptions& options) {
   LoadedModel result;
   // Every error names the file.
   const auto refuse = [&](const std::string& message) { return qv::fail(ErrorKind::bad_input, name + ": " + message); };
@@ -145,7 +145,7 @@ Expected<LoadedModel> load_bytes(std::vector<std::uint8_t>* file, const std::uin
       !parsed) {
     return named(parsed.error());
   }
-  if (file) std::vector<std::uint8_t>().swap(*file);
+  if (file) *file = FileBytes{};
   std::vector<std::uint8_t>().swap(stubbed);
   for (std::size_t accessor : borrowed_views) {
     if (accessor < model.accessors.size()) model.accessors[accessor].bufferView = -1;
@@ -208,9 +208,9 @@ Expected<LoadedModel> load_model(const std::string& path, const LoadOptions& opt
     report(options, 0.0f);
     // The folder first, the file relative to it: everything the model reads comes from that one folder.
     const ModelFolder folder(folder_of(path));
-    Expected<std::vector<std::uint8_t>> file = folder.read_model_file(file_name_of(path), options.max_bytes);
+    Expected<FileBytes> file = folder.read_model_file(file_name_of(path), options.max_bytes);
     if (!file) return fail_with_prefix(path + ": ", file.error());
-    return load_bytes(&*file, file->data(), file->size(), path, folder, options);
+    return load_bytes(&*file, file->data.get(), file->size, path, folder, options);
   });
 }
 

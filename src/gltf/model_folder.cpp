@@ -118,20 +118,33 @@ int open_component_by_component(int folder, const std::string& relative) {
   return fd;
 }
 
-Expected<std::vector<std::uint8_t>> read_descriptor(int fd, const struct stat& info, std::uint64_t max_bytes) {
-  const std::uint64_t size = static_cast<std::uint64_t>(info.st_size);
-  if (size > max_bytes) {
-    return fail(ErrorKind::bad_input,
-                "is " + std::to_string(size) + " bytes, over the " + std::to_string(max_bytes) + "-byte cap");
-  }
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  const long long got = read_fully(fd, bytes.data(), bytes.size());
+// Reads the whole regular file behind `fd` into `data` (room for info.st_size bytes, checked against
+// max_bytes by the caller).
+Expected<void> read_all(int fd, std::uint64_t size, std::uint8_t* data) {
+  const long long got = read_fully(fd, data, size);
   if (got < 0 || static_cast<std::uint64_t>(got) != size) {
     return fail(ErrorKind::bad_input,
                 got < 0 ? std::string("read failed: ") + std::strerror(errno)
                         : "read " + std::to_string(got) + " of " + std::to_string(size) + " bytes (the file shrank)");
   }
-  return bytes;
+  return {};
+}
+
+Expected<std::uint64_t> size_within(const struct stat& info, std::uint64_t max_bytes) {
+  const std::uint64_t size = static_cast<std::uint64_t>(info.st_size);
+  if (size > max_bytes) {
+    return fail(ErrorKind::bad_input,
+                "is " + std::to_string(size) + " bytes, over the " + std::to_string(max_bytes) + "-byte cap");
+  }
+  return size;
+}
+
+Expected<std::vector<std::uint8_t>> read_descriptor(int fd, const struct stat& info, std::uint64_t max_bytes) {
+  return size_within(info, max_bytes).and_then([&](std::uint64_t size) -> Expected<std::vector<std::uint8_t>> {
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+    if (Expected<void> read = read_all(fd, size, bytes.data()); !read) return fail(read.error());
+    return bytes;
+  });
 }
 
 }  // namespace
@@ -171,14 +184,21 @@ ModelFolder::ModelFolder(const std::string& folder) {
   }
 }
 
-Expected<std::vector<std::uint8_t>> ModelFolder::read_model_file(const std::string& name,
-                                                                 std::uint64_t max_bytes) const {
+Expected<FileBytes> ModelFolder::read_model_file(const std::string& name, std::uint64_t max_bytes) const {
   if (fd_ < 0) return fail(ErrorKind::bad_input, std::string("cannot open its folder: ") + std::strerror(open_errno_));
   const int fd = ::openat(fd_, name.empty() ? "." : name.c_str(), k_file_flags);
   if (fd < 0) return fail(ErrorKind::bad_input, std::string("cannot open: ") + std::strerror(errno));
   struct stat info {};
-  Expected<std::vector<std::uint8_t>> bytes =
-      check_regular_descriptor(fd, &info).and_then([&] { return read_descriptor(fd, info, max_bytes); });
+  Expected<FileBytes> bytes =
+      check_regular_descriptor(fd, &info)
+          .and_then([&] { return size_within(info, max_bytes); })
+          .and_then([&](std::uint64_t size) -> Expected<FileBytes> {
+            FileBytes file{std::unique_ptr<std::uint8_t[]>(new std::uint8_t[size]), static_cast<std::size_t>(size)};
+            if (Expected<void> read = read_all(fd, size, file.data.get()); !read) {
+              return fail(read.error());
+            }
+            return file;
+          });
   ::close(fd);
   return bytes;
 }

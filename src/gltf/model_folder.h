@@ -11,7 +11,9 @@
 // handled by the caller. No tinygltf here.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,13 @@ bool percent_decode(const std::string& text, std::string* out);
 
 // True for "data:..." URIs.
 bool is_data_uri(const std::string& uri);
+
+// A model file's bytes. A default-initialised array, not a vector: a vector would zero-fill all of it
+// (a memset and a first touch of every page) just before read() overwrites it.
+struct FileBytes {
+  std::unique_ptr<std::uint8_t[]> data;
+  std::size_t size = 0;
+};
 
 class ModelFolder {
  public:
@@ -44,7 +53,7 @@ class ModelFolder {
   // followed, as the user named it) relative to the folder's descriptor, at most max_bytes. The error
   // does not name the file: "cannot open: No such file or directory", "is a FIFO (named pipe), not a
   // regular file".
-  Expected<std::vector<std::uint8_t>> read_model_file(const std::string& name, std::uint64_t max_bytes) const;
+  Expected<FileBytes> read_model_file(const std::string& name, std::uint64_t max_bytes) const;
 
   // The decoded path of `uri` (as written in the file, still percent-encoded) relative to the folder,
   // or an error saying why: "absolute paths are refused", "the URI scheme 'file:' is refused", ...

@@ -12,3 +12,8 @@ foreach(source IN LISTS BENCH_SOURCES)
 endforeach()
 # vertex_order_bench measures ACMR with meshoptimizer's analyser itself.
 target_link_libraries(vertex_order_bench PRIVATE meshoptimizer::meshoptimizer)
+# The load's anchor (reading the file and copying it once) is a plain program: its figure is a process.
+add_executable(read_copy_anchor read_copy_anchor.cpp)
+target_link_libraries(read_copy_anchor PRIVATE fileio)
+set_target_properties(read_copy_anchor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+add_dependencies(bench read_copy_anchor)

@@ -85,6 +85,13 @@ t_load = load["BM_TinygltfLoadBinaryFromFile/min_time:2.000"]["real_time"]
 add("load 1M (parse+validate+arrays)", f"{q_load:.0f} ms", f"tinygltf {t_load:.0f} ms", f"{q_load / t_load:.2f}",
     "≤ 1.3", "yes" if q_load / t_load <= 1.3 else "NO")
 big = f"{work}/sphere_1000000.glb"
+# The whole `info` process (it re-executes itself once with huge pages, as a user's run does) against a
+# process that only reads the file into fresh memory and copies it once, given huge pages from the start.
+anchor = os.path.join(bench_dir, "read_copy_anchor")
+info_s, anchor_s = median_interleaved([([quatview, "info", big, "--no-levels"], env_with()),
+                                       ([anchor, big], env_with(GLIBC_TUNABLES="glibc.malloc.hugetlb=1"))], runs)
+add("load 1M, whole info --no-levels process", ms(info_s), f"read + copy once {ms(anchor_s)}",
+    f"{info_s / anchor_s:.2f}", "≤ 3", "yes" if info_s / anchor_s <= 3 else "NO")
 base_rss = min(run([quatview, "info", "--no-levels", bundled], env_with())[1] for _ in range(3))
 peak_rss = min(run([quatview, "info", "--no-levels", big], env_with())[1] for _ in range(3))
 file_kib = os.path.getsize(big) / 1024
@@ -202,9 +209,9 @@ add("trackball update, worst event", f"{per_event[worst]:.0f} ns", worst.replace
     "yes" if per_event[worst] <= 200 else "NO")
 rot = gbench("rotation_bench", env_with())
 for name, b in rot.items():
-    flops = b.get("seed_flops")
-    add(name.replace("BM_", ""), f"{b['real_time']:.1f} ns", f"seed {flops:.0f} FLOP" if flops else "seed: —",
-        "—", "—", "—")
+    flops = b.get("lecture_flops")
+    add(name.replace("BM_", ""), f"{b['real_time']:.1f} ns",
+        f"lecture's {flops:.0f} FLOP" if flops else "lecture: —", "—", "—", "—")
 
 # --- The table ---
 header = ("figure", "quatview", "reference", "ratio", "target", "met?")
@@ -217,3 +224,5 @@ for r in rows:
     print(line(r))
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 print(f"\nmachine: {os.cpu_count()} cores, {cpu}; medians of {runs} interleaved runs; compare within one run only")
+print('lecture\'s FLOP: the counts of G. Zachmann, "Rotationen" (Computer-Graphik I, University of Bremen); '
+      "quatview rotation flops counts the code's own")

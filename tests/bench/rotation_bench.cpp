@@ -54,9 +54,11 @@ const Inputs& inputs() {
   return in;
 }
 
-void set_counters(benchmark::State& state, double seed_flops) {
+// lecture_flops: the FLOP count G. Zachmann, "Rotationen" (Computer-Graphik I, University of Bremen) gives
+// for the operation in its comparison table; 0 where the lecture gives none.
+void set_counters(benchmark::State& state, double lecture_flops) {
   state.SetItemsProcessed(state.iterations());
-  if (seed_flops > 0) state.counters["seed_flops"] = seed_flops;
+  if (lecture_flops > 0) state.counters["lecture_flops"] = lecture_flops;
 }
 
 // --- Rotate a vector ---

@@ -38,7 +38,7 @@ int run(const std::vector<std::string>& args, std::string* out, std::string* err
 TEST(InfoCommand, TextReportOfBox) {
   if (!std::ifstream(kBox)) GTEST_SKIP() << "no " << kBox;
   std::string out, err;
-  ASSERT_EQ(run({kBox}, &out, &err), 0) << err;
+  ASSERT_EQ(run({kBox, "--levels"}, &out, &err), 0) << err;
   EXPECT_NE(out.find("triangles:    12\n"), std::string::npos) << out;
   EXPECT_NE(out.find("vertices:     24\n"), std::string::npos) << out;
   EXPECT_NE(out.find("meshes:       1\n"), std::string::npos) << out;
@@ -54,12 +54,12 @@ TEST(InfoCommand, BigModelReportsItsInteractionLevels) {
   ASSERT_EQ(run_generate_command({"sphere", "--triangles", "300000", "-o", path}, generated, generate_err), 0)
       << generate_err.str();
   std::string out, err;
-  ASSERT_EQ(run({path}, &out, &err), 0) << err;
+  ASSERT_EQ(run({path, "--levels"}, &out, &err), 0) << err;
   const std::size_t line = out.find("\ninteraction:  LOD ");
   ASSERT_NE(line, std::string::npos) << out;
   EXPECT_NE(out.find(" of the radius)\n", line), std::string::npos) << out;
 
-  ASSERT_EQ(run({path, "--json"}, &out, &err), 0) << err;
+  ASSERT_EQ(run({path, "--json", "--levels"}, &out, &err), 0) << err;
   const Expected<JsonValue> parsed = parse_json(out);
   ASSERT_TRUE(parsed.has_value()) << parsed.error().message << "\n" << out;
   const JsonValue* interaction = parsed->find("interaction");
@@ -78,10 +78,23 @@ TEST(InfoCommand, BigModelReportsItsInteractionLevels) {
   std::remove(path.c_str());
 }
 
+// Without --levels nothing is simplified, whatever the size, and the interaction line says how to get them.
+TEST(InfoCommand, LevelsAreBuiltOnlyWhenAskedFor) {
+  if (!std::ifstream(kBox)) GTEST_SKIP() << "no " << kBox;
+  std::string out, err;
+  ASSERT_EQ(run({kBox}, &out, &err), 0) << err;
+  EXPECT_NE(out.find("\ninteraction:  not built (quatview info --levels builds them)\nbounds:"), std::string::npos)
+      << out;
+  ASSERT_EQ(run({kBox, "--no-levels"}, &out, &err), 0) << err;
+  EXPECT_NE(out.find("\ninteraction:  not built (quatview info --levels builds them)\n"), std::string::npos) << out;
+  EXPECT_EQ(run({kBox, "--levels", "--no-levels"}, &out, &err), 2);
+  EXPECT_NE(err.find("contradict"), std::string::npos) << err;
+}
+
 TEST(InfoCommand, JsonReportReadsBack) {
   if (!std::ifstream(kBox)) GTEST_SKIP() << "no " << kBox;
   std::string out, err;
-  ASSERT_EQ(run({kBox, "--json"}, &out, &err), 0) << err;
+  ASSERT_EQ(run({kBox, "--json", "--levels"}, &out, &err), 0) << err;
   const Expected<JsonValue> parsed = parse_json(out);
   ASSERT_TRUE(parsed.has_value()) << parsed.error().message << "\n" << out;
   const JsonValue& root = *parsed;
