@@ -84,7 +84,9 @@ int run_window(int argc, char** argv) {
   // Main loop
   qv::WindowSession session(options, *window, ui, viewer);
   while (session.running()) {
+    session.poll_begins();
     for (const qv::InputEvent& event : window->wait_events(session.wait_timeout_s())) session.handle(event);
+    session.poll_returned();
     if (!session.needs_frame()) continue;
     session.run_panels();
     viewer.frame(window->time_s(), window->window_size(), window->framebuffer_size());

@@ -30,7 +30,8 @@ class TimeHistogram {
 struct FrameStats {
   unsigned long long drawn = 0;
   TimeHistogram interactive, still, still_after_input;
-  FrameReport report() const { return {drawn, interactive.report(), still.report(), still_after_input.report()}; }
+  // input_wait is the window session's (hosts/input_wait.h): left empty here.
+  FrameReport report() const { return {drawn, interactive.report(), still.report(), still_after_input.report(), {}}; }
 };
 
 }  // namespace qv

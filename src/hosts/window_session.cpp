@@ -75,6 +75,7 @@ void WindowSession::handle(const InputEvent& e) {
   // A click or key the panels took may open, close or resize one: ImGui sizes it over a few frames.
   if (captured) settle_frames_ = std::max(settle_frames_, 3);
   input_this_turn_ = true;
+  input_waits_.event(e);
   if (first_event_s_ < 0.0) first_event_s_ = e.time_s;
   if (pointer || keyboard) last_input_s_ = e.time_s;
   recorder_.record(e, captured);
@@ -213,6 +214,12 @@ void WindowSession::save_screenshot(const std::string& name) {
     viewer_.set_status(written.error().message);
 }
 
+FrameReport WindowSession::frame_report() const {
+  FrameReport report = stats_.report();
+  report.input_wait = input_waits_.gaps().report();
+  return report;
+}
+
 int WindowSession::finish(std::ostream& err) {
   const double now = window_.time_s();
   int code = 0;
@@ -226,7 +233,7 @@ int WindowSession::finish(std::ostream& err) {
     }
   }
   const LayoutReport layout = layout_report(viewer_);
-  const FrameReport frames = stats_.report();
+  const FrameReport frames = frame_report();
   if (!options_.state_out_path.empty()) {
     if (const Expected<void> written =
             write_trackball_state_file(options_.state_out_path, viewer_.trackball(), now, &layout, &frames);

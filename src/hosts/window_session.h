@@ -12,6 +12,7 @@
 
 #include "hosts/frame_stats.h"
 #include "hosts/imgui_layer.h"
+#include "hosts/input_wait.h"
 #include "hosts/kept_buffer_check.h"
 #include "input/input_event.h"
 #include "platform/glfw_window.h"
@@ -42,6 +43,9 @@ class WindowSession {
   bool running() const { return running_; }
   // How long the main loop may sleep waiting for input: 0 while something moves or is stale.
   double wait_timeout_s() const;
+  // Around each event poll: how long input could wait between polls (hosts/input_wait.h).
+  void poll_begins() { input_waits_.poll_begins(window_.time_s()); }
+  void poll_returned() { input_waits_.poll_returned(window_.time_s()); }
   // One event, from the window or from the panels: recorded, then handled by the viewer.
   void handle(const InputEvent& event);
   // Whether this turn draws a frame (something changed, the still frame is due, or it is time to quit).
@@ -50,7 +54,7 @@ class WindowSession {
   // orientation runs the pass twice: every field then shows the new value in the same frame.
   void run_panels();
   // The frames so far, as STATE.json reports them.
-  FrameReport frame_report() const { return stats_.report(); }
+  FrameReport frame_report() const;
   // After the 3D frame, before the panels are drawn over it: what the viewer asks of the host, and a
   // screenshot without panels.
   void after_view();
@@ -70,6 +74,7 @@ class WindowSession {
   ImGuiLayer& ui_;
   Viewer& viewer_;
   ScriptRecorder recorder_;
+  InputWaitClock input_waits_;
   std::vector<InputEvent> panel_requests_;
   PanelPassHooks panel_hooks_;
   glm::ivec2 pass_window_size_{0};

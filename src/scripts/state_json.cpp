@@ -64,6 +64,7 @@ static void write_frames(JsonWriter& json, const FrameReport& frames) {
   write_times(json, "interactive", frames.interactive, true, "_ms");
   write_times(json, "still", frames.still, false, "_ms");
   write_times(json, "still_after_input_ms", frames.still_after_input, false, "");
+  write_times(json, "input_wait_ms", frames.input_wait, false, "");
   json.end_object();
 }
 

@@ -6,7 +6,8 @@
 //   "angular_velocity_rad_s"}, "undo_depth", "redo_depth", and with the panels (`render --ui`) "layout"
 //   {"window": [w, h], "viewport": [x, y, w, h], "panels": [{"name", "rect": [x, y, w, h], "open"}]}, and
 //   from the window "frames" {"drawn", "interactive" {"count", "p50_ms", "p95_ms", "max_ms"}, "still"
-//   {"count", "p50_ms", "max_ms"}, "still_after_input_ms" {"count", "p50", "max"}} (FrameReport).
+//   {"count", "p50_ms", "max_ms"}, "still_after_input_ms" {"count", "p50", "max"},
+//   "input_wait_ms" {"count", "p50", "max"}} (FrameReport).
 // Window units (origin top-left, y down); the ball is in the 3D viewport (the window without the panels);
 // the spin axis is a unit vector in the spin frame's coordinates.
 #pragma once
@@ -45,6 +46,7 @@ struct FrameReport {
   };
   unsigned long long drawn = 0;  // every frame, including those that showed an unchanged picture again
   Times interactive, still, still_after_input;
+  Times input_wait;  // the gaps between event polls while input was live (hosts/input_wait.h)
 };
 
 // Writes the state as one JSON object (opens and closes it) at the writer's current position.

@@ -39,21 +39,31 @@ def run(cmd, env, cwd=None, check=True):
         raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}): {err.strip()}")
     return wall, usage.ru_maxrss
 
+def run_retried(cmd, env):
+    """run(), once more when it fails (a lost display, a killed process), saying so on stderr."""
+    try:
+        return run(cmd, env)
+    except RuntimeError as e:
+        print(f"bench: {e}; running it once more", file=sys.stderr)
+        return run(cmd, env)
+
 def median_interleaved(commands, count):
     """Runs each command once to warm the caches, then `count` rounds in turn; median wall time each."""
     times = [[] for _ in commands]
     for cmd, env in commands:
-        run(cmd, env)
+        run_retried(cmd, env)
     for _ in range(count):
         for i, (cmd, env) in enumerate(commands):
-            times[i].append(run(cmd, env)[0])
+            times[i].append(run_retried(cmd, env)[0])
     return [statistics.median(t) for t in times]
 
 def gbench(name, env, *args):
     """Google Benchmark results by name, through --benchmark_out (some benchmarks print their own table)."""
     out = os.path.join(work, name + ".json")
-    subprocess.run([os.path.join(bench_dir, name), f"--benchmark_out={out}", "--benchmark_out_format=json", *args],
-                   env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    cmd = [os.path.join(bench_dir, name), f"--benchmark_out={out}", "--benchmark_out_format=json", *args]
+    if subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode != 0:
+        print(f"bench: {name} failed; running it once more", file=sys.stderr)
+        subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(out) as f:
         return {b["name"]: b for b in json.load(f)["benchmarks"]}
 
@@ -167,6 +177,37 @@ def drag_rows(label, on, off):
         if on is not None:
             print(f"bench: drag {label}: the window's frames lack still_after_input_ms.max", file=sys.stderr)
         add(f"drag {label}, still frame after input (max)", "n/a", ref_cell, "—", "≤ 150 ms", "n/a")
+    wait, wait_p50, ref_wait = (f(on, "input_wait_ms", "max"), f(on, "input_wait_ms", "p50"),
+                                f(off, "input_wait_ms", "max"))
+    ref_cell = f"off {ref_wait:.0f} ms" if ref_wait is not None else "off n/a"
+    if wait is not None:
+        add(f"drag {label}, input wait (max)", f"{wait:.0f} ms (p50 {wait_p50:.0f})", ref_cell, "—", "≤ 50 ms",
+            "yes" if wait <= 50 else "NO")
+    else:
+        if on is not None:
+            print(f"bench: drag {label}: the window's frames lack input_wait_ms.max", file=sys.stderr)
+        add(f"drag {label}, input wait (max)", "n/a", ref_cell, "—", "≤ 50 ms", "n/a")
+
+def display_answers(display_value):
+    """Whether the X server answers (xdpyinfo), so a lost run can be told from a lost display."""
+    if not shutil.which("xdpyinfo"):
+        return True
+    return subprocess.run(["xdpyinfo", "-display", display_value], stdout=subprocess.DEVNULL,
+                          stderr=subprocess.DEVNULL, timeout=10).returncode == 0
+
+def drag_once_retried(label, mode, n, interactive_frames):
+    """The drag's result; a lost run (no figures) is run once more and says so on stderr."""
+    for attempt in (1, 2):
+        run_dir = f"{work}/drag_{label}_{mode}" + ("" if attempt == 1 else "_retry")
+        try:
+            return window_drag.drag(quatview, f"{work}/sphere_{n}.glb", run_dir, drag_env, interactive_frames)
+        except window_drag.DragFailed as e:
+            answers = "the display answers" if display_answers(display) else f"the display {display} does not answer"
+            again = "; running it once more" if attempt == 1 else "; no figures"
+            print(f"bench: drag {label}, interactive frames {mode}: {e} ({answers}){again}", file=sys.stderr)
+            if e.moves_per_s:
+                move_rates.append(e.moves_per_s)
+    return None
 
 drag_env = env_with(display)
 move_rates = []
@@ -178,18 +219,12 @@ for n, label in drag_sizes:
         if not display:
             frames[mode] = None
             continue
-        try:
-            result = window_drag.drag(quatview, f"{work}/sphere_{n}.glb", f"{work}/drag_{label}_{mode}", drag_env,
-                                      interactive_frames)
-            frames[mode] = result["frames"]
+        result = drag_once_retried(label, mode, n, interactive_frames)
+        frames[mode] = result["frames"] if result else None
+        if result:
             move_rates.append(result["moves_per_s"])
             if result["spinning"]:
                 print(f"bench: drag {label}, interactive frames {mode}: still spinning at exit", file=sys.stderr)
-        except window_drag.DragFailed as e:
-            print(f"bench: drag {label}, interactive frames {mode}: {e}", file=sys.stderr)
-            frames[mode] = None
-            if e.moves_per_s:
-                move_rates.append(e.moves_per_s)
     drag_rows(label, frames["on"], frames["off"])
 move_rates = [r for r in move_rates if r]
 sent = f"xdotool, {window_drag.MOVES_PER_S}/s for {window_drag.DRAG_S:g} s"

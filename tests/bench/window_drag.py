@@ -3,8 +3,9 @@ round with xdotool at a steady event rate, quits with Ctrl+Q and returns the "fr
 window's STATE.json with the move rate the window recorded.
 
 The drag: press the left button at the window centre, spiral out to a circle of CIRCLE_RADIUS_PX around
-it and keep circling (the model keeps turning) for DRAG_S at MOVES_PER_S, hold still for HOLD_S, release,
-wait AFTER_RELEASE_S, quit. One xdotool process reads its commands from a pipe (`xdotool -`) and this
+it and keep circling (the model keeps turning) for DRAG_S of motion at MOVES_PER_S, pausing with the
+button held for each of PAUSES_S after a quarter, a half and three quarters of it (a person who stops
+mid-drag and moves on), hold still for HOLD_S, release, wait AFTER_RELEASE_S, quit. One xdotool process reads its commands from a pipe (`xdotool -`) and this
 script writes each move at its scheduled time: one process per event would be far too slow, and a fixed
 `sleep` between chained moves would drift below the rate by the time each move takes.
 """
@@ -19,6 +20,7 @@ MOVES_PER_S = 120
 CIRCLE_RADIUS_PX = 150
 SPIRAL_OUT_S = 0.25     # from the centre out to the circle: no jump of CIRCLE_RADIUS_PX in one event
 REVOLUTION_S = 1.5      # ~630 px/s along the circle, ~5 px per move
+PAUSES_S = (0.1, 0.3, 0.6)  # mid-drag, button held: shorter than, about and longer than a still frame's delay
 HOLD_S = 0.5            # button still held, no motion: the motion has ended
 AFTER_RELEASE_S = 1.0
 TITLE_TIMEOUT_S = 30.0  # process start to the "quatview - PATH" title (the 1M model loads in well under 5 s)
@@ -82,8 +84,21 @@ def _path_point(centre, t):
     return round(centre[0] + radius * math.cos(angle)), round(centre[1] + radius * math.sin(angle))
 
 
+def _move_schedule():
+    """(seconds after the press, seconds of motion) for each move: the pauses shift the later moves."""
+    moves = round(DRAG_S * MOVES_PER_S)
+    quarter = moves // (len(PAUSES_S) + 1)
+    schedule, paused = [], 0.0
+    for i in range(1, moves + 1):
+        schedule.append((i / MOVES_PER_S + paused, i / MOVES_PER_S))
+        if i % quarter == 0 and i // quarter <= len(PAUSES_S):
+            paused += PAUSES_S[i // quarter - 1]
+    return schedule
+
+
 def _drag(env, centre):
-    """Runs the drag through one xdotool process; returns the seconds from the first move sent to the last."""
+    """Runs the drag through one xdotool process; returns the seconds of motion from the first move sent to
+    the last (the pauses left out)."""
     xdo = subprocess.Popen(["xdotool", "-"], env=env, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
                            stderr=subprocess.DEVNULL)
 
@@ -91,18 +106,16 @@ def _drag(env, centre):
         xdo.stdin.write((command + "\n").encode())
         xdo.stdin.flush()
 
-    moves = round(DRAG_S * MOVES_PER_S)
     try:
         send(f"mousemove {centre[0]} {centre[1]}")
         time.sleep(0.05)
         send("mousedown 1")
         start = time.perf_counter()
-        for i in range(1, moves + 1):
+        for i, (due_s, motion_s) in enumerate(_move_schedule()):
             # Against an absolute schedule: a late wake-up is made up by the next moves, the rate holds.
-            due = start + i / MOVES_PER_S
-            time.sleep(max(0.0, due - time.perf_counter()))
-            send("mousemove {} {}".format(*_path_point(centre, i / MOVES_PER_S)))
-            if i == 1:
+            time.sleep(max(0.0, start + due_s - time.perf_counter()))
+            send("mousemove {} {}".format(*_path_point(centre, motion_s)))
+            if i == 0:
                 first_sent = time.perf_counter()
         last_sent = time.perf_counter()
         time.sleep(HOLD_S)
@@ -117,7 +130,7 @@ def _drag(env, centre):
         xdo.kill()
         xdo.wait()
         raise DragFailed("xdotool stopped before the drag was done") from None
-    return last_sent - first_sent
+    return last_sent - first_sent - sum(PAUSES_S)
 
 
 def _recorded_moves(record_path):
@@ -138,7 +151,7 @@ def drag(quatview, model, run_dir, env, interactive_frames=True):
     state_path = os.path.join(run_dir, "state.json")
     record_path = os.path.join(run_dir, "drag.jsonl")
     err_path = os.path.join(run_dir, "stderr.txt")
-    schedule_s = LOD_SETTLE_S + DRAG_S + HOLD_S + AFTER_RELEASE_S
+    schedule_s = LOD_SETTLE_S + DRAG_S + sum(PAUSES_S) + HOLD_S + AFTER_RELEASE_S
     # --exit-after only in case Ctrl+Q does not arrive: the window still quits and writes STATE.json.
     backstop_s = TITLE_TIMEOUT_S + schedule_s + 5.0
     cmd = [os.path.abspath(quatview), os.path.abspath(model), "--size", WINDOW_SIZE, "--state-out", state_path,

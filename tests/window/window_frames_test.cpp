@@ -144,6 +144,8 @@ TEST(Window, ADragReportsInteractiveFramesAndTheStillFrameThatFollowed) {
   EXPECT_GE(still, 1.0) << "no still frame";
   EXPECT_GE(drawn, interactive + still) << "drawn counts every frame, with or without the scene";
   EXPECT_GE(frames_value(run, "still_after_input_ms", "count"), 1.0) << "no still frame followed the drag";
+  // Every drawn frame of the drag came between two polls with the button held: a gap each.
+  EXPECT_GE(frames_value(run, "input_wait_ms", "count"), interactive) << "the drag's polls were not timed";
   // Times: finite, not negative, and ordered as percentiles are (timing itself is no test).
   const struct {
     const char* group;
@@ -152,7 +154,8 @@ TEST(Window, ADragReportsInteractiveFramesAndTheStillFrameThatFollowed) {
     const char* max;
   } groups[] = {{"interactive", "p50_ms", "p95_ms", "max_ms"},
                 {"still", "p50_ms", nullptr, "max_ms"},
-                {"still_after_input_ms", "p50", nullptr, "max"}};
+                {"still_after_input_ms", "p50", nullptr, "max"},
+                {"input_wait_ms", "p50", nullptr, "max"}};
   for (const auto& g : groups) {
     const double p50 = frames_value(run, g.group, g.p50), max = frames_value(run, g.group, g.max);
     const double p95 = g.p95 ? frames_value(run, g.group, g.p95) : p50;
