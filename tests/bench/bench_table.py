@@ -166,27 +166,21 @@ def drag_rows(label, on, off):
         if on is not None:
             print(f"bench: drag {label}: the window's frames lack interactive count, p50_ms or p95_ms", file=sys.stderr)
         add(f"drag {label}, interactive p50/p95", "n/a", ref_cell, "—", "≤ 16.7 / ≤ 25 ms", "n/a")
-    still, still_p50, ref_still = (f(on, "still_after_input_ms", "max"), f(on, "still_after_input_ms", "p50"),
-                                   f(off, "still_after_input_ms", "max"))
-    ref_cell = f"off {ref_still:.0f} ms" if ref_still is not None else "off n/a"
-    if still is not None:
-        p50_note = f" (p50 {still_p50:.0f})" if still_p50 is not None else ""
-        add(f"drag {label}, still frame after input (max)", f"{still:.0f} ms{p50_note}", ref_cell, "—", "≤ 150 ms",
-            "yes" if still <= 150 else "NO")
+    worst_row(f"drag {label}, still frame after input (max)", on, off, "still_after_input_ms", 150)
+    worst_row(f"drag {label}, input wait (max)", on, off, "input_wait_ms", 50)
+
+def worst_row(figure, on, off, group, target_ms):
+    """A row of a {count, p50, max} group of the frames objects: on's max (p50) against off's max."""
+    f = window_drag.figure
+    worst, p50, ref = f(on, group, "max"), f(on, group, "p50"), f(off, group, "max")
+    ref_cell = f"off {ref:.0f} ms" if ref is not None else "off n/a"
+    if worst is not None:
+        p50_note = f" (p50 {p50:.0f})" if p50 is not None else ""
+        add(figure, f"{worst:.0f} ms{p50_note}", ref_cell, "—", f"≤ {target_ms} ms", "yes" if worst <= target_ms else "NO")
     else:
         if on is not None:
-            print(f"bench: drag {label}: the window's frames lack still_after_input_ms.max", file=sys.stderr)
-        add(f"drag {label}, still frame after input (max)", "n/a", ref_cell, "—", "≤ 150 ms", "n/a")
-    wait, wait_p50, ref_wait = (f(on, "input_wait_ms", "max"), f(on, "input_wait_ms", "p50"),
-                                f(off, "input_wait_ms", "max"))
-    ref_cell = f"off {ref_wait:.0f} ms" if ref_wait is not None else "off n/a"
-    if wait is not None:
-        add(f"drag {label}, input wait (max)", f"{wait:.0f} ms (p50 {wait_p50:.0f})", ref_cell, "—", "≤ 50 ms",
-            "yes" if wait <= 50 else "NO")
-    else:
-        if on is not None:
-            print(f"bench: drag {label}: the window's frames lack input_wait_ms.max", file=sys.stderr)
-        add(f"drag {label}, input wait (max)", "n/a", ref_cell, "—", "≤ 50 ms", "n/a")
+            print(f"bench: {figure}: the window's frames lack {group}.max", file=sys.stderr)
+        add(figure, "n/a", ref_cell, "—", f"≤ {target_ms} ms", "n/a")
 
 def display_answers(display_value):
     """Whether the X server answers (xdpyinfo), so a lost run can be told from a lost display."""

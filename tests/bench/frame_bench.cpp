@@ -309,6 +309,8 @@ void BM_CoarsestInteractiveFrame(benchmark::State& state) {
   staged(state, interactive, 4);
 }
 void BM_StillFrameMsaa4(benchmark::State& state) { staged(state, qv::FrameQuality{0, 4, 1.0f, false}, 4); }
+// The same frame without multisampling: what a first, not yet antialiased, full-resolution picture costs.
+void BM_StillFrameNoMsaa(benchmark::State& state) { staged(state, qv::FrameQuality{0, 0, 1.0f, false}, 4); }
 void BM_InteractiveFrame(benchmark::State& state) { frames(state, true); }
 
 // The ratio the target is about, robust to a busy machine: bare and interactive frames alternate, so
@@ -348,7 +350,8 @@ int main(int argc, char** argv) {
                       benchmark::RegisterBenchmark("BM_InteractiveFrame", BM_InteractiveFrame),
                       benchmark::RegisterBenchmark("BM_InteractiveVsBare", BM_InteractiveVsBare),
                       benchmark::RegisterBenchmark("BM_CoarsestInteractiveFrame", BM_CoarsestInteractiveFrame),
-                      benchmark::RegisterBenchmark("BM_StillFrameMsaa4", BM_StillFrameMsaa4)}) {
+                      benchmark::RegisterBenchmark("BM_StillFrameMsaa4", BM_StillFrameMsaa4),
+                      benchmark::RegisterBenchmark("BM_StillFrameNoMsaa", BM_StillFrameNoMsaa)}) {
     bench->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
   }
   benchmark::RunSpecifiedBenchmarks();
