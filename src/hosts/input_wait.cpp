@@ -12,8 +12,7 @@ void InputWaitClock::event(const InputEvent& e) {
   if (e.type == T::press) ++buttons_held_;
   // A release without its press (the button went down over another window) cannot make the count negative.
   if (e.type == T::release && buttons_held_ > 0) --buttons_held_;
-  if (e.type == T::press || e.type == T::move || e.type == T::release || e.type == T::scroll)
-    pointer_this_poll_ = true;
+  if (e.type == T::press || e.type == T::move || e.type == T::release || e.type == T::scroll) pointer_this_poll_ = true;
 }
 
 void InputWaitClock::poll_returned(double now_s) {
