@@ -174,6 +174,8 @@ def worst_row(figure, on, off, group, target_ms):
     f = window_drag.figure
     worst, p50, ref = f(on, group, "max"), f(on, group, "p50"), f(off, group, "max")
     ref_cell = f"off {ref:.0f} ms" if ref is not None else "off n/a"
+    if f(off, group, "count") == 0:
+        ref_cell = "off: none"  # e.g. a flick still spinning at exit: no motion ended in that run
     if worst is not None:
         p50_note = f" (p50 {p50:.0f})" if p50 is not None else ""
         add(figure, f"{worst:.0f} ms{p50_note}", ref_cell, "—", f"≤ {target_ms} ms", "yes" if worst <= target_ms else "NO")
