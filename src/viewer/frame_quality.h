@@ -34,6 +34,9 @@ class InteractiveQuality {
   // the full picture until frames are measured.
   void reset(int lod_levels, int still_samples);
   FrameQuality still() const;
+  // The still frame's first picture when it follows interactive frames without multisampling: the full
+  // mesh at full resolution, not yet antialiased (the still frame itself follows).
+  FrameQuality draft_still() const { return {0, 0, 1.0f, false}; }
   FrameQuality interactive() const;
   // The coarsest step: what a headless interactive picture draws (no timing there).
   FrameQuality coarsest() const;

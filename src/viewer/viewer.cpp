@@ -364,9 +364,15 @@ void Viewer::advance(double t_s) {
     axis_demo_last_s_ = -1.0;
   }
   last_time_s_ = t_s;
-  if (automatic_quality_)
-    quality_ = settings_.interactive_frames && in_motion(t_s) ? interactive_quality_.interactive()
-                                                              : interactive_quality_.still();
+  if (automatic_quality_) {
+    // Progressive: after interactive frames without multisampling the still frame comes in two, the full
+    // mesh at full resolution first (a third of the time at 1M triangles), antialiased in the next frame.
+    const bool from_unsampled = shown_interactive_ && quality_.interactive && quality_.samples < still_samples_;
+    if (settings_.interactive_frames && in_motion(t_s))
+      quality_ = interactive_quality_.interactive();
+    else
+      quality_ = from_unsampled ? interactive_quality_.draft_still() : interactive_quality_.still();
+  }
 }
 
 // The viewport in framebuffer pixels, GL's origin (bottom-left), rounded outwards to whole pixels.
@@ -463,6 +469,7 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
     ++scene_draws_;
     world_lines_.clear();
     shown_interactive_ = quality.interactive;
+    shown_draft_ = !quality.interactive && quality.samples < still_samples_;
     repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
     repainted_size_ = {0, 0};  // the next frame through the layer repaints everything
     framebuffer_kept_ = false;
@@ -480,6 +487,7 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
   world_lines_.clear();
   // A layer shown again has the picture this quality draws (the key holds it).
   shown_interactive_ = quality.interactive;
+  shown_draft_ = !quality.interactive && quality.samples < still_samples_;
 
   // Repaint: everything, or only the viewport if the scene changed and where the panels changed.
   const PixelRect view_out = framebuffer_rect(view, window_size, framebuffer_size);

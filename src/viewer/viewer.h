@@ -132,8 +132,9 @@ class Viewer {
   bool in_motion(double t_s) const;
   // A spin, a snap or an animation runs: motion that continues without input.
   bool moving_by_itself() const;
-  // The picture on screen is an interactive frame and nothing moves any more: the still frame is due.
-  bool still_frame_due(double t_s) const { return shown_interactive_ && !in_motion(t_s); }
+  // The picture on screen is an interactive frame, or the still frame's first picture without
+  // multisampling, and nothing moves any more: the (antialiased) still frame is due.
+  bool still_frame_due(double t_s) const { return (shown_interactive_ || shown_draft_) && !in_motion(t_s); }
   // When the still frame falls due if nothing happens before (< 0: it does not wait on time).
   double still_frame_at_s() const;
   // --- Repainting only what changed ---
@@ -256,6 +257,7 @@ class Viewer {
   int still_samples_ = 0;
   bool automatic_quality_ = false;
   bool shown_interactive_ = false;  // the last frame drawn was an interactive one
+  bool shown_draft_ = false;        // the last frame was the still frame's first picture, not antialiased
   double last_motion_s_ = -1e9;     // the last drag, pan or zoom change
   LineBatch world_lines_;
   LineBatch axis_lines_;

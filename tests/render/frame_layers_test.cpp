@@ -5,7 +5,10 @@
 //   - the panels through their cached layer look like the panels drawn straight;
 //   - the mesh reordered for drawing draws the same still picture; an interactive frame draws the coarsest
 //     level at 0.35 of the resolution and still resembles the still one;
-//   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased.
+//   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased;
+//   - after interactive frames without multisampling the still frame comes in two: the full mesh at full
+//     resolution without multisampling first, then the antialiased still frame, the same picture as one
+//     drawn at rest.
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -194,6 +197,50 @@ TEST_F(FrameLayers, TheMultisampledStillFrameIsTheHeadlessPictureAntialiased) {
   const Difference d = compare(single, msaa);
   EXPECT_GT(d.pixels, 50);
   EXPECT_LT(d.pixels, kSize.x * kSize.y / 10);
+}
+
+TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsampledThenAntialiased) {
+  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  viewer_.settings().show_panels = false;
+  viewer_.settings().shading = Shading::flat;
+  viewer_.set_still_samples(4);
+  viewer_.set_automatic_quality(true);
+  frame(0.0, false);
+  EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().still());
+  // Slow frames step the drag down past multisampling (each over twice 15 ms: two steps at a time).
+  for (int i = 0; i < 4; ++i) viewer_.interactive_quality().report_interactive(100.0);
+  double t = 1.0;
+  viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
+  for (int i = 1; i <= 5; ++i) {
+    viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
+    frame(t, false);
+    ASSERT_TRUE(viewer_.frame_quality().interactive);
+    ASSERT_LT(viewer_.frame_quality().samples, 4);
+  }
+  t += Viewer::still_delay_s + 0.05;  // held still mid-drag (a release now would fling it into a spin)
+  ASSERT_TRUE(viewer_.still_frame_due(t));
+  frame(t, false);
+  EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().draft_still());
+  EXPECT_TRUE(viewer_.scene_drawn());
+  const std::vector<std::uint8_t> draft = pixels();
+  ASSERT_TRUE(viewer_.still_frame_due(t + 0.01)) << "the antialiased still frame must follow the draft";
+  frame(t += 0.01, false);
+  EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().still());
+  EXPECT_TRUE(viewer_.scene_drawn());
+  EXPECT_FALSE(viewer_.still_frame_due(t + 0.01));
+  const std::vector<std::uint8_t> refined = pixels();
+  // The draft is the same picture but for its edges; the refined one is the still frame drawn at rest:
+  // shading round and back forces a fresh still frame of the same scene, which must match to the bit.
+  const Difference edges = compare(draft, refined);
+  EXPECT_GT(edges.pixels, 50);
+  EXPECT_LT(edges.pixels, kSize.x * kSize.y / 10);
+  viewer_.settings().shading = Shading::pbr;
+  frame(t += 0.5, false);
+  viewer_.settings().shading = Shading::flat;
+  frame(t += 0.5, false);
+  EXPECT_TRUE(viewer_.scene_drawn());
+  EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().still());
+  EXPECT_EQ(compare(refined, pixels()).pixels, 0);
 }
 
 }  // namespace
