@@ -365,14 +365,21 @@ void Viewer::advance(double t_s) {
   }
   last_time_s_ = t_s;
   if (automatic_quality_) {
-    // Progressive: after interactive frames without multisampling the still frame comes in two, the full
-    // mesh at full resolution first (a third of the time at 1M triangles), antialiased in the next frame.
-    const bool from_unsampled = shown_interactive_ && quality_.interactive && quality_.samples < still_samples_;
+    // Progressive: after an interactive frame that was not the full picture (a simplified level, fewer
+    // samples, a smaller scale) the still frame comes in two, the full mesh at full resolution without
+    // multisampling first (a third of the time at 1M triangles), antialiased in the next frame. Decided
+    // from the frame on screen, so advancing twice before a draw decides the same.
+    const bool from_unsampled = still_samples_ > 1 && shown_interactive_ && shown_reduced_;
     if (settings_.interactive_frames && in_motion(t_s))
       quality_ = interactive_quality_.interactive();
     else
       quality_ = from_unsampled ? interactive_quality_.draft_still() : interactive_quality_.still();
   }
+}
+
+// Whether a frame drew less than the full picture: a simplified level, fewer samples, a smaller scale.
+static bool reduced(const FrameQuality& quality, int still_samples) {
+  return quality.lod_level != 0 || quality.samples < still_samples || quality.scale < 1.0f;
 }
 
 // The viewport in framebuffer pixels, GL's origin (bottom-left), rounded outwards to whole pixels.
@@ -470,6 +477,7 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
     world_lines_.clear();
     shown_interactive_ = quality.interactive;
     shown_draft_ = !quality.interactive && quality.samples < still_samples_;
+    shown_reduced_ = reduced(quality, still_samples_);
     repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
     repainted_size_ = {0, 0};  // the next frame through the layer repaints everything
     framebuffer_kept_ = false;
@@ -488,6 +496,7 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
   // A layer shown again has the picture this quality draws (the key holds it).
   shown_interactive_ = quality.interactive;
   shown_draft_ = !quality.interactive && quality.samples < still_samples_;
+  shown_reduced_ = reduced(quality, still_samples_);
 
   // Repaint: everything, or only the viewport if the scene changed and where the panels changed.
   const PixelRect view_out = framebuffer_rect(view, window_size, framebuffer_size);

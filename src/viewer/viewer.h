@@ -258,6 +258,7 @@ class Viewer {
   bool automatic_quality_ = false;
   bool shown_interactive_ = false;  // the last frame drawn was an interactive one
   bool shown_draft_ = false;        // the last frame was the still frame's first picture, not antialiased
+  bool shown_reduced_ = false;      // the last frame drew less than the full picture (level, samples, scale)
   double last_motion_s_ = -1e9;     // the last drag, pan or zoom change
   LineBatch world_lines_;
   LineBatch axis_lines_;

@@ -219,6 +219,7 @@ TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsamp
   }
   t += Viewer::still_delay_s + 0.05;  // held still mid-drag (a release now would fling it into a spin)
   ASSERT_TRUE(viewer_.still_frame_due(t));
+  viewer_.advance(t);  // the window advances once to decide whether to draw, then again in the frame
   frame(t, false);
   EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().draft_still());
   EXPECT_TRUE(viewer_.scene_drawn());
