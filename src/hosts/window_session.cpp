@@ -79,6 +79,7 @@ void WindowSession::handle(const InputEvent& e) {
   // A click or key the panels took may open, close or resize one: ImGui sizes it over a few frames.
   if (captured) settle_frames_ = std::max(settle_frames_, 3);
   input_this_turn_ = true;
+  input_waits_.event(e);
   if (first_event_s_ < 0.0) first_event_s_ = e.time_s;
   if (pointer || keyboard) last_input_s_ = e.time_s;
   recorder_.record(e, captured);
@@ -233,6 +234,12 @@ void WindowSession::save_screenshot() {
   viewer_.set_status(written ? "saved " + *written : written.error().message);
 }
 
+FrameReport WindowSession::frame_report() const {
+  FrameReport report = stats_.report();
+  report.input_wait = input_waits_.gaps().report();
+  return report;
+}
+
 int WindowSession::finish(std::ostream& err) {
   const double now = window_.time_s();
   // The outputs the command line named are placed together, or none of them (atomic_file_set.h).
@@ -242,7 +249,7 @@ int WindowSession::finish(std::ostream& err) {
     written = files.add(options_.record_path, format_event_script(recorder_.stop(now)), "the recording");
   if (written && !options_.state_out_path.empty()) {
     const LayoutReport layout = layout_report(viewer_);
-    const FrameReport frames = stats_.report();
+    const FrameReport frames = frame_report();
     written = files.add(options_.state_out_path, trackball_state_json(viewer_.trackball(), now, &layout, &frames),
                         "STATE.json");
   }

@@ -39,21 +39,31 @@ def run(cmd, env, cwd=None, check=True):
         raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}): {err.strip()}")
     return wall, usage.ru_maxrss
 
+def run_retried(cmd, env):
+    """run(), once more when it fails (a lost display, a killed process), saying so on stderr."""
+    try:
+        return run(cmd, env)
+    except RuntimeError as e:
+        print(f"bench: {e}; running it once more", file=sys.stderr)
+        return run(cmd, env)
+
 def median_interleaved(commands, count):
     """Runs each command once to warm the caches, then `count` rounds in turn; median wall time each."""
     times = [[] for _ in commands]
     for cmd, env in commands:
-        run(cmd, env)
+        run_retried(cmd, env)
     for _ in range(count):
         for i, (cmd, env) in enumerate(commands):
-            times[i].append(run(cmd, env)[0])
+            times[i].append(run_retried(cmd, env)[0])
     return [statistics.median(t) for t in times]
 
 def gbench(name, env, *args):
     """Google Benchmark results by name, through --benchmark_out (some benchmarks print their own table)."""
     out = os.path.join(work, name + ".json")
-    subprocess.run([os.path.join(bench_dir, name), f"--benchmark_out={out}", "--benchmark_out_format=json", *args],
-                   env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    cmd = [os.path.join(bench_dir, name), f"--benchmark_out={out}", "--benchmark_out_format=json", *args]
+    if subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode != 0:
+        print(f"bench: {name} failed; running it once more", file=sys.stderr)
+        subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(out) as f:
         return {b["name"]: b for b in json.load(f)["benchmarks"]}
 
@@ -85,6 +95,13 @@ t_load = load["BM_TinygltfLoadBinaryFromFile/min_time:2.000"]["real_time"]
 add("load 1M (parse+validate+arrays)", f"{q_load:.0f} ms", f"tinygltf {t_load:.0f} ms", f"{q_load / t_load:.2f}",
     "≤ 1.3", "yes" if q_load / t_load <= 1.3 else "NO")
 big = f"{work}/sphere_1000000.glb"
+# The whole `info` process (it re-executes itself once with huge pages, as a user's run does) against a
+# process that only reads the file into fresh memory and copies it once, given huge pages from the start.
+anchor = os.path.join(bench_dir, "read_copy_anchor")
+info_s, anchor_s = median_interleaved([([quatview, "info", big, "--no-levels"], env_with()),
+                                       ([anchor, big], env_with(GLIBC_TUNABLES="glibc.malloc.hugetlb=1"))], runs)
+add("load 1M, whole info --no-levels process", ms(info_s), f"read + copy once {ms(anchor_s)}",
+    f"{info_s / anchor_s:.2f}", "≤ 3", "yes" if info_s / anchor_s <= 3 else "NO")
 base_rss = min(run([quatview, "info", "--no-levels", bundled], env_with())[1] for _ in range(3))
 peak_rss = min(run([quatview, "info", "--no-levels", big], env_with())[1] for _ in range(3))
 file_kib = os.path.getsize(big) / 1024
@@ -149,17 +166,44 @@ def drag_rows(label, on, off):
         if on is not None:
             print(f"bench: drag {label}: the window's frames lack interactive count, p50_ms or p95_ms", file=sys.stderr)
         add(f"drag {label}, interactive p50/p95", "n/a", ref_cell, "—", "≤ 16.7 / ≤ 25 ms", "n/a")
-    still, still_p50, ref_still = (f(on, "still_after_input_ms", "max"), f(on, "still_after_input_ms", "p50"),
-                                   f(off, "still_after_input_ms", "max"))
-    ref_cell = f"off {ref_still:.0f} ms" if ref_still is not None else "off n/a"
-    if still is not None:
-        p50_note = f" (p50 {still_p50:.0f})" if still_p50 is not None else ""
-        add(f"drag {label}, still frame after input (max)", f"{still:.0f} ms{p50_note}", ref_cell, "—", "≤ 150 ms",
-            "yes" if still <= 150 else "NO")
+    worst_row(f"drag {label}, still frame after input (max)", on, off, "still_after_input_ms", 150)
+    worst_row(f"drag {label}, input wait (max)", on, off, "input_wait_ms", 50)
+
+def worst_row(figure, on, off, group, target_ms):
+    """A row of a {count, p50, max} group of the frames objects: on's max (p50) against off's max."""
+    f = window_drag.figure
+    worst, p50, ref = f(on, group, "max"), f(on, group, "p50"), f(off, group, "max")
+    ref_cell = f"off {ref:.0f} ms" if ref is not None else "off n/a"
+    if f(off, group, "count") == 0:
+        ref_cell = "off: none"  # e.g. a flick still spinning at exit: no motion ended in that run
+    if worst is not None:
+        p50_note = f" (p50 {p50:.0f})" if p50 is not None else ""
+        add(figure, f"{worst:.0f} ms{p50_note}", ref_cell, "—", f"≤ {target_ms} ms", "yes" if worst <= target_ms else "NO")
     else:
         if on is not None:
-            print(f"bench: drag {label}: the window's frames lack still_after_input_ms.max", file=sys.stderr)
-        add(f"drag {label}, still frame after input (max)", "n/a", ref_cell, "—", "≤ 150 ms", "n/a")
+            print(f"bench: {figure}: the window's frames lack {group}.max", file=sys.stderr)
+        add(figure, "n/a", ref_cell, "—", f"≤ {target_ms} ms", "n/a")
+
+def display_answers(display_value):
+    """Whether the X server answers (xdpyinfo), so a lost run can be told from a lost display."""
+    if not shutil.which("xdpyinfo"):
+        return True
+    return subprocess.run(["xdpyinfo", "-display", display_value], stdout=subprocess.DEVNULL,
+                          stderr=subprocess.DEVNULL, timeout=10).returncode == 0
+
+def drag_once_retried(label, mode, n, interactive_frames):
+    """The drag's result; a lost run (no figures) is run once more and says so on stderr."""
+    for attempt in (1, 2):
+        run_dir = f"{work}/drag_{label}_{mode}" + ("" if attempt == 1 else "_retry")
+        try:
+            return window_drag.drag(quatview, f"{work}/sphere_{n}.glb", run_dir, drag_env, interactive_frames)
+        except window_drag.DragFailed as e:
+            answers = "the display answers" if display_answers(display) else f"the display {display} does not answer"
+            again = "; running it once more" if attempt == 1 else "; no figures"
+            print(f"bench: drag {label}, interactive frames {mode}: {e} ({answers}){again}", file=sys.stderr)
+            if e.moves_per_s:
+                move_rates.append(e.moves_per_s)
+    return None
 
 drag_env = env_with(display)
 move_rates = []
@@ -171,18 +215,12 @@ for n, label in drag_sizes:
         if not display:
             frames[mode] = None
             continue
-        try:
-            result = window_drag.drag(quatview, f"{work}/sphere_{n}.glb", f"{work}/drag_{label}_{mode}", drag_env,
-                                      interactive_frames)
-            frames[mode] = result["frames"]
+        result = drag_once_retried(label, mode, n, interactive_frames)
+        frames[mode] = result["frames"] if result else None
+        if result:
             move_rates.append(result["moves_per_s"])
             if result["spinning"]:
                 print(f"bench: drag {label}, interactive frames {mode}: still spinning at exit", file=sys.stderr)
-        except window_drag.DragFailed as e:
-            print(f"bench: drag {label}, interactive frames {mode}: {e}", file=sys.stderr)
-            frames[mode] = None
-            if e.moves_per_s:
-                move_rates.append(e.moves_per_s)
     drag_rows(label, frames["on"], frames["off"])
 move_rates = [r for r in move_rates if r]
 sent = f"xdotool, {window_drag.MOVES_PER_S}/s for {window_drag.DRAG_S:g} s"
@@ -202,9 +240,9 @@ add("trackball update, worst event", f"{per_event[worst]:.0f} ns", worst.replace
     "yes" if per_event[worst] <= 200 else "NO")
 rot = gbench("rotation_bench", env_with())
 for name, b in rot.items():
-    flops = b.get("seed_flops")
-    add(name.replace("BM_", ""), f"{b['real_time']:.1f} ns", f"seed {flops:.0f} FLOP" if flops else "seed: —",
-        "—", "—", "—")
+    flops = b.get("lecture_flops")
+    add(name.replace("BM_", ""), f"{b['real_time']:.1f} ns",
+        f"lecture's {flops:.0f} FLOP" if flops else "lecture: —", "—", "—", "—")
 
 # --- The table ---
 header = ("figure", "quatview", "reference", "ratio", "target", "met?")
@@ -217,3 +255,5 @@ for r in rows:
     print(line(r))
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 print(f"\nmachine: {os.cpu_count()} cores, {cpu}; medians of {runs} interleaved runs; compare within one run only")
+print('lecture\'s FLOP: the counts of G. Zachmann, "Rotationen" (Computer-Graphik I, University of Bremen); '
+      "quatview rotation flops counts the code's own")
