@@ -17,6 +17,7 @@
 #include "text/printable.h"
 #include "ui/model_panel.h"
 #include "ui/panel_settings_ini.h"
+#include "viewer/typing_filter.h"
 #include "viewer/viewer_panels.h"
 
 namespace qv {
@@ -71,7 +72,8 @@ void WindowSession::handle(const InputEvent& e) {
   using T = InputEvent::Type;
   const bool pointer = e.type == T::press || e.type == T::move || e.type == T::release || e.type == T::scroll;
   const bool keyboard = e.type == T::key;
-  const bool captured = (pointer && ui_.wants_mouse()) || (keyboard && ui_.wants_keyboard());
+  const bool captured =
+      (pointer && ui_.wants_mouse()) || (keyboard && panels_keep_key(e, ui_.wants_mouse(), ui_.wants_keyboard()));
   // The panels learn where the pointer is only in a frame: a hover may light a button or open a tooltip.
   // A move that drives a drag is the viewer's alone: it redraws only when the drag changed something.
   const bool drives_drag = e.type == T::move && (viewer_.trackball().dragging() || viewer_.panning());

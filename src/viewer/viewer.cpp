@@ -14,6 +14,7 @@
 #include "viewer/file_camera.h"
 #include "viewer/overlay_lines.h"
 #include "viewer/scene_key.h"
+#include "viewer/typing_filter.h"
 
 namespace qv {
 namespace {
@@ -132,6 +133,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
   now_s_ = std::max(now_s_, e.time_s);
   const bool was_dirty = dirty_;
   dirty_ = false;
+  perform_due_keys(e.time_s);
   // A spin or snap stands where it is at the event's own time, not at the last frame's.
   if (trackball_.spinning() || trackball_.snapping()) dirty_ = trackball_.update(e.time_s);
   glm::vec2 px = e.position();
@@ -184,12 +186,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
       camera_state_.zoom = clamp_zoom(camera_state_.zoom * std::pow(1.1f, static_cast<float>(e.scroll_y)));
       dirty_ = true;
       break;
-    case InputEvent::Type::key:
-      if (const KeyBinding* binding = find_binding(e.key, e.mods)) {
-        // A text field keeps its keys; only quitting is never taken from the user.
-        if (!ui_captured_keyboard || binding->action == ViewerAction::quit) perform(binding->action, e.time_s);
-      }
-      break;
+    case InputEvent::Type::key: handle_key(e, ui_captured_mouse, ui_captured_keyboard); break;
     case InputEvent::Type::drop: open_model(e.text); break;
     case InputEvent::Type::resize: set_window_size({e.width, e.height}); break;
     case InputEvent::Type::orient: {
@@ -217,6 +214,36 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
   if (e.type == T::release) last_motion_s_ = -1e9;
   dirty_ = dirty_ || was_dirty;
   return changed;
+}
+
+void Viewer::handle_key(const InputEvent& e, bool pointer_over_panel, bool text_field_active) {
+  const KeyBinding* binding = find_binding(e.key, e.mods);
+  // Only quitting is never taken from the user.
+  if (panels_keep_key(e, pointer_over_panel, text_field_active)) {
+    if (binding && binding->action == ViewerAction::quit) perform(binding->action, e.time_s);
+    return;
+  }
+  if (!is_text_key(e)) {
+    if (binding) perform(binding->action, e.time_s);
+    return;
+  }
+  switch (typing_.add(e)) {
+    case TypingFilter::Outcome::now:
+      if (binding) perform(binding->action, e.time_s);
+      break;
+    case TypingFilter::Outcome::held: break;
+    case TypingFilter::Outcome::dropped:
+      set_status("typing ignored: " + std::to_string(typing_.dropped()) + " keys less than " +
+                 std::to_string(static_cast<int>(TypingFilter::max_gap_s * 1000)) +
+                 " ms apart are text, not mode keys (click a field to type into it)");
+      break;
+  }
+}
+
+void Viewer::perform_due_keys(double t_s) {
+  double due_s = 0.0;
+  for (const InputEvent& key : typing_.take_due(t_s, due_s))
+    if (const KeyBinding* binding = find_binding(key.key, key.mods)) perform(binding->action, due_s);
 }
 
 void Viewer::set_window_size(glm::ivec2 window_size) {
@@ -277,7 +304,8 @@ HostRequests Viewer::take_requests() {
 
 bool Viewer::animating() const {
   return trackball_.spinning() || trackball_.snapping() || loader_.busy() ||
-         (settings_.axis_demo.enabled && settings_.axis_demo.animate) || animation_requested_ || pick_pending_;
+         (settings_.axis_demo.enabled && settings_.axis_demo.animate) || animation_requested_ || pick_pending_ ||
+         typing_.holding();
 }
 
 glm::quat Viewer::axis_demo_rotation() const {
@@ -329,6 +357,7 @@ const CameraSummary* Viewer::active_file_camera() const {
 
 void Viewer::advance(double t_s) {
   now_s_ = std::max(now_s_, t_s);
+  perform_due_keys(t_s);
   if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
   if (std::optional<InteractionMesh> prepared = lod_builder_.poll()) apply_levels(std::move(*prepared));
   if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > status_lifetime_s) set_status("");

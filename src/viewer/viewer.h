@@ -32,6 +32,7 @@
 #include "viewer/key_bindings.h"
 #include "viewer/lod_builder.h"
 #include "viewer/model_loader.h"
+#include "viewer/typing_filter.h"
 
 namespace qv {
 
@@ -89,6 +90,8 @@ class Viewer {
   // --- Input and time ---
   // The one entry for input, from the window and from a replayed event script alike. ui_captured_mouse /
   // keyboard: Dear ImGui took this event (the pointer is over a panel, a text field has the keyboard).
+  // Keys act on what is under the pointer and a burst of typing is no mode keys (typing_filter.h): a
+  // letter key acts max_gap_s after it came, in handle() or advance().
   // Returns whether the event changed anything the picture shows.
   bool handle(const InputEvent& event, bool ui_captured_mouse = false, bool ui_captured_keyboard = false);
   void perform(ViewerAction action, double t_s);
@@ -220,6 +223,8 @@ class Viewer {
   void apply_levels(InteractionMesh prepared);
   void draw_rings(const MeshDrawParams& base);
   void set_flash(const std::string& text);
+  void handle_key(const InputEvent& key, bool pointer_over_panel, bool text_field_active);
+  void perform_due_keys(double t_s);                   // the held text keys whose time came (typing_filter.h)
   static const char* flash_name(ViewerAction action);  // what a toggle's message calls its setting
   void set_view(const glm::quat& orientation);
   void begin_pan(glm::vec2 px);
@@ -277,6 +282,7 @@ class Viewer {
   PickTarget pick_target_ = PickTarget::rotation_centre;
   glm::vec2 pick_px_{0.0f};
   DoubleClick double_click_;
+  TypingFilter typing_;
 
   std::string model_path_;
   Bounds bounds_;

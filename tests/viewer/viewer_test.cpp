@@ -12,6 +12,7 @@
 #include "math/quaternion.h"
 #include "mesh/shapes.h"
 #include "viewer/key_bindings.h"
+#include "viewer/typing_filter.h"
 
 namespace qv {
 namespace {
@@ -60,9 +61,12 @@ struct ViewerTest : ::testing::Test {
     s.spin = false;
     viewer.trackball().set_settings(s);
   }
+  // A letter key acts once TypingFilter::max_gap_s passed without another (typing_filter.h).
   bool handle(const InputEvent& e) {
     viewer.advance(e.time_s);
-    return viewer.handle(e);
+    const bool changed = viewer.handle(e);
+    if (e.type == T::key) viewer.advance(e.time_s + TypingFilter::max_gap_s);
+    return changed;
   }
   // A drag from the ball's centre by (dx, dy) window units over 0.2 s, released where it last moved.
   void drag(float dx, float dy, int steps = 10) {
@@ -343,7 +347,7 @@ TEST(ViewerCameras, CStepsThroughTheFilesPlacedCamerasAndBack) {
     e.key = "c";
     e.time_s = t;
     viewer.handle(e);
-    viewer.advance(t);
+    viewer.advance(t + TypingFilter::max_gap_s);
   };
   press_c(1.0);
   EXPECT_EQ(viewer.camera_state().file_camera, 0);

@@ -7,7 +7,7 @@
 # --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png and any
 # further ARGS; drives it with xdotool as SCENARIO says, and quits it with Ctrl+Q. OUTDIR/exit_code holds
 # the viewer's exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario
-# checked from outside.
+# checked from outside. QUATVIEW_XVFB_SCREEN=WxH sets the screen (default 1600x1000) for larger windows.
 #   still        open, wait, quit
 #   drag         press at the centre, move by (DX, DY) in 10 steps, hold still, release
 #   drag_flee    the same, then move far away right after the release (must change nothing)
@@ -16,12 +16,14 @@
 #   screenshots  over the view: F9 (with --record: ends nothing), O, then F12, F12 and Shift+F12, O, 0.3 s apart
 #                (three new files; the overlay toggled off and on, recorded)
 #   output_folder  click at (DX, DY) (the Model panel's F12/F9 folder field), type OUTDIR/chosen, Enter, F12
+#   stray_typing over a panel (the left column at DX, DY) M, A, B 0.3 s apart; over the view M A B E P X as
+#                fast as xdotool types (OUTDIR/held.png shows the status line then), then M alone
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
 #                1 s after the release (the window's pixels, taken with ImageMagick's import)
 set -euo pipefail
 if [ "${1:-}" != --inside-xvfb ]; then
-  exec xvfb-run -a -s "-screen 0 1600x1000x24" bash "$0" --inside-xvfb "$@"
+  exec xvfb-run -a -s "-screen 0 ${QUATVIEW_XVFB_SCREEN:-1600x1000}x24" bash "$0" --inside-xvfb "$@"
 fi
 shift
 quatview=$1 model=$2 out=$3 scenario=$4 dx=${5:-0} dy=${6:-0}
@@ -123,6 +125,20 @@ case "$scenario" in
     xdotool mousemove --window "$wid" 640 400
     sleep 0.2
     xdotool key --window "$wid" F12
+    ;;
+  stray_typing)
+    xdotool mousemove --window "$wid" "$dx" "$dy"
+    sleep 0.3
+    for key in m a b; do
+      xdotool key --window "$wid" "$key"
+      sleep 0.3
+    done
+    xdotool mousemove --window "$wid" 640 400
+    sleep 0.3
+    xdotool type --window "$wid" mabepx
+    sleep 0.5
+    screenshot "$out/held.png"
+    xdotool key --window "$wid" m
     ;;
   path)
     drag_path
