@@ -1,4 +1,5 @@
 #include "ui/axis_panel.h"
+#include "ui/message_line.h"
 
 #include <cmath>
 
@@ -70,11 +71,7 @@ void draw_axis_panel(const PanelContext& context, AxisPanelState& state, PanelOu
     state.error = check_axis_direction(state.direction_edit);
     if (state.error.empty()) demo.direction = state.direction_edit;
   }
-  if (!state.error.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "refused: %s", state.error.c_str());
-    ImGui::PopTextWrapPos();
-  }
+  refusal_line(state.error);
   if (ImGui::Button(demo.pick_point ? "Click the model..." : "Pick on model")) demo.pick_point = !demo.pick_point;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the next left click on the model's surface sets the pivot point");
   ImGui::SameLine();

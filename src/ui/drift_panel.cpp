@@ -1,4 +1,5 @@
 #include "ui/drift_panel.h"
+#include "ui/message_line.h"
 
 #include <imgui.h>
 
@@ -33,7 +34,7 @@ void draw_drift_panel(DriftPanelState& s) {
   }
   ImGui::SameLine();
   ImGui::TextDisabled("%d steps", s.settings.steps);
-  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "refused: %s", s.error.c_str());
+  refusal_line(s.error);
   if (s.series.step.empty()) return;
 
   std::vector<PlotSeries> series = {

@@ -1,4 +1,5 @@
 #include "ui/gimbal_panel.h"
+#include "ui/message_line.h"
 
 #include <algorithm>
 #include <cmath>
@@ -281,17 +282,15 @@ void draw_gimbal_panel(const PanelContext& context, PanelState& state, PanelOutp
   }
   // The margin to lock, always: how far the middle gimbal is from its singular value.
   double margin_deg = gimbal_margin_rad(g.angles_deg[1] * kDegToRad, preset.convention) / kDegToRad;
-  ImVec4 margin_color =
-      margin_deg < kGimbalWarningDeg ? ImVec4(1.0f, 0.85f, 0.1f, 1.0f) : ImVec4(0.7f, 0.8f, 0.7f, 1.0f);
-  ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextColored(margin_color, "margin to gimbal lock: %s deg (%s %s at %s deg)",
-                     format_number(margin_deg, NumberKind::fraction).c_str(), preset.ring_names[1],
-                     preset.angle_names[1].c_str(), format_number(g.angles_deg[1], NumberKind::degrees_short).c_str());
-  if (margin_deg < kGimbalWarningDeg)
-    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.1f, 1.0f),
-                       "gimbal lock: the outer and inner rings turn the model "
-                       "about nearly the same axis");
-  ImGui::PopTextWrapPos();
+  ImVec4 margin_color = margin_deg < kGimbalWarningDeg ? kWarningColor : ImVec4(0.7f, 0.8f, 0.7f, 1.0f);
+  message_line("margin to gimbal lock: " + format_number(margin_deg, NumberKind::fraction).str() + " deg (" +
+                   preset.ring_names[1] + " " + preset.angle_names[1] + " at " +
+                   format_number(g.angles_deg[1], NumberKind::degrees_short).str() + " deg)",
+               margin_color);
+  message_line(margin_deg < kGimbalWarningDeg
+                   ? "gimbal lock: the outer and inner rings turn the model about nearly the same axis"
+                   : "",
+               kWarningColor);
 
   // --- Animation: the typed triples, lerped as typed ---
   if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) {

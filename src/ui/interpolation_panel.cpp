@@ -1,4 +1,5 @@
 #include "ui/interpolation_panel.h"
+#include "ui/message_line.h"
 
 #include <algorithm>
 #include <cmath>
@@ -64,11 +65,7 @@ void draw_bezier_controls(const glm::dquat& current, PanelState& state, PanelOut
     }
     ImGui::PopID();
   }
-  if (!s.control_error.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "refused: %s", s.control_error.c_str());
-    ImGui::PopTextWrapPos();
-  }
+  refusal_line(s.control_error);
   if (s.setup.controls_set) {
     s.setup.control1 = controls[0];
     s.setup.control2 = controls[1];

@@ -1,4 +1,5 @@
 #include "ui/model_panel.h"
+#include "ui/message_line.h"
 
 #include "ui/number_format.h"
 
@@ -54,9 +55,7 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     }
     ImGui::TextDisabled("%s triangles", line);
   } else if (!m.path.empty() && !m.levels_note.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("moving: %s", m.levels_note.c_str());  // "full mesh (why)"
-    ImGui::PopTextWrapPos();
+    fitted_text("moving: " + m.levels_note);  // "full mesh (why)"
   }
   if (!m.cameras.empty()) {
     // The framing, then each camera of the file (C steps through them the same way).
@@ -80,11 +79,7 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     ImGui::PopTextWrapPos();
     ImGui::TreePop();
   }
-  if (!m.status.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.45f, 1.0f), "%s", m.status.c_str());
-    ImGui::PopTextWrapPos();
-  }
+  message_line(m.status, ImVec4(1.0f, 0.6f, 0.45f, 1.0f));
 
   ImGui::Separator();
   bool entered = ImGui::InputTextWithHint("##path", ".gltf or .glb path", s.path.data(), s.path.size(),

@@ -10,6 +10,7 @@
 #include "math/euler.h"
 #include "math/quaternion.h"
 #include "ui/gimbal_rings.h"
+#include "ui/message_line.h"
 #include "ui/number_format.h"
 #include "ui/orientation_input.h"
 #include "ui/quaternion_calculator.h"
@@ -38,14 +39,11 @@ bool draw_convention_combo(int& index) {
 }
 
 // The double cover, said where it shows: the typed -q is the rotation the fields show as q.
-static void draw_negated_note(const glm::dquat& typed) {
+static std::string negated_note(const glm::dquat& typed) {
   const glm::dquat q = -typed;
   const double c[4] = {q.w, q.x, q.y, q.z};
-  const std::string text = "typed -q: the same rotation as q = " + format_tuple(c, 4, NumberKind::unit) +
-                           "; q and -q are one rotation (the unit quaternions cover the rotations twice)";
-  ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "%s", text.c_str());
-  ImGui::PopTextWrapPos();
+  return "typed -q: the same rotation as q = " + format_tuple(c, 4, NumberKind::unit) +
+         "; q and -q are one rotation (the unit quaternions cover the rotations twice)";
 }
 
 float orientation_text_width(float panel_width) {
@@ -81,8 +79,14 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
     s.keep_text[static_cast<int>(OrientationField::spec)] = false;
   }
   for (const Row& row : rows) {
-    ImGui::TextDisabled("%s", row.label);
     int i = static_cast<int>(row.field);
+    // A refusal or the -q note takes the label's line above its field: no field moves when it comes or goes.
+    if (!s.error[i].empty())
+      refusal_line(s.error[i]);
+    else if (row.field == OrientationField::quaternion && s.typed_negated)
+      message_line(negated_note(*s.typed_negated), kNoteColor);
+    else
+      ImGui::TextDisabled("%s", row.label);
     auto& buf = s.text[static_cast<std::size_t>(i)];
     bool refused = !s.error[i].empty();
     if (refused) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.45f, 0.12f, 0.12f, 1.0f));
@@ -128,15 +132,21 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
           s.keep_text[i] = true;
         }
       } else {
+        // The refused text stays for a look until the orientation changes (a drag, a key, another field).
         s.error[i] = parsed.error().message;
         s.keep_text[i] = true;
+        s.shown[i] = glm::dquat(q);
+        s.shown_convention[i] = convention.name();
       }
     }
     bool stale = s.shown[i] != glm::dquat(q) || s.shown_convention[i] != convention.name() || buf[0] == '\0';
-    if (!ImGui::IsItemActive() && !s.keep_text[i] && stale) {
+    // A typed -q stays while it is the orientation (typed_negated, above); anything else follows the state.
+    const bool kept = s.keep_text[i] && s.error[i].empty();
+    if (!ImGui::IsItemActive() && !kept && stale) {
       // In step with the live orientation whenever the user is not typing here; formatted only when the
       // orientation changed, into storage kept from frame to frame.
       s.error[i].clear();
+      s.keep_text[i] = false;
       s.shown[i] = glm::dquat(q);
       s.shown_convention[i] = convention.name();
       std::string& text = s.formatted;
@@ -157,12 +167,6 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
       std::strncpy(buf.data(), text.c_str(), buf.size() - 1);
       buf[buf.size() - 1] = '\0';
     }
-    if (!s.error[i].empty()) {
-      ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "refused: %s", s.error[i].c_str());
-      ImGui::PopTextWrapPos();
-    }
-    if (row.field == OrientationField::quaternion && s.typed_negated) draw_negated_note(*s.typed_negated);
   }
 
   ImGui::PopItemWidth();

@@ -40,12 +40,12 @@ class TypingFilter {
 
  private:
   std::vector<InputEvent> held_;
-  int counted_ = 0;          // distinct keys in held_ (auto-repeats not counted)
-  bool in_burst_ = false;    // the keys since the last gap are being dropped
-  bool passing_ = false;     // the held keys were taken as mode keys: an auto-repeat of the last passes
+  int counted_ = 0;        // distinct keys in held_ (auto-repeats not counted)
+  bool in_burst_ = false;  // the keys since the last gap are being dropped
+  bool passing_ = false;   // the held keys were taken as mode keys: an auto-repeat of the last passes
   int dropped_ = 0;
-  double last_s_ = -1e9;     // the last text key's time
-  double due_s_ = -1e9;      // when held_ falls due
+  double last_s_ = -1e9;  // the last text key's time
+  double due_s_ = -1e9;   // when held_ falls due
   std::string last_key_;
 };
 

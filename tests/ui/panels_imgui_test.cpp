@@ -90,6 +90,40 @@ TEST_F(PanelsFrame, IdlePanelsChangeNothing) {
   }
 }
 
+// A message that comes or goes (a refusal, a status notice, the gimbal-lock warning, the -q note) moves no
+// widget: with every panel open, each is exactly as tall with its messages as without.
+TEST_F(PanelsFrame, AMessageComingOrGoingMovesNoWidget) {
+  ImGui::GetIO().DisplaySize = ImVec2(1280.0f, 8000.0f);  // room for every panel at its own height
+  state_.interpolation.method = InterpolationMethod::bezier;
+  const auto heights = [&] {
+    for (int i = 0; i < 4; ++i) {
+      frame();
+      if (i == 0) open_all();
+    }
+    return state_.panel_layout.wanted_h;
+  };
+  const auto quiet = heights();
+  const std::string long_reason(400, 'x');
+  state_.orientation.error[0] = "a quaternion needs four numbers " + long_reason;
+  state_.axis.error = "the direction is zero " + long_reason;
+  state_.drift.error = "steps must be 1 to 10000000 " + long_reason;
+  state_.interpolation.control_error = "not a rotation " + long_reason;
+  context_.model.status = "could not open x.glb: " + long_reason;
+  state_.gimbal.angles_deg = {10.0, 89.5, 20.0};  // the middle gimbal at lock
+  const auto with_messages = heights();
+  state_.orientation.error[0].clear();
+  state_.axis.error.clear();
+  state_.drift.error.clear();
+  state_.interpolation.control_error.clear();
+  context_.model.status.clear();
+  const auto quiet_again = heights();
+  for (std::size_t i = 0; i < std::size(kPanelTitles); ++i) {
+    ASSERT_GT(quiet[i], 0.0f) << kPanelTitles[i] << " was not drawn open";
+    EXPECT_EQ(with_messages[i], quiet[i]) << kPanelTitles[i];
+    EXPECT_EQ(quiet_again[i], quiet[i]) << kPanelTitles[i];
+  }
+}
+
 TEST_F(PanelsFrame, EveryPanelDrawsOpenInEveryMode) {
   frame();
   open_all();

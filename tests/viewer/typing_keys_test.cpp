@@ -133,7 +133,7 @@ TEST(TypingKeysReplay, FramesBetweenTheEventsChangeNothing) {
     t += pause_s - apart_s;
     for (const char* k : names) keys.push_back(key(k, t += apart_s));
   };
-  add({"m", "a", "b"}, 0.3, 0.3);            // slow: mode keys
+  add({"m", "a", "b"}, 0.3, 0.3);             // slow: mode keys
   add({"e", "p", "x", "o", "l"}, 0.3, 0.03);  // a burst
   add({"f", "5"}, 0.3, 0.3);                  // slow again
   add({"x", "m"}, 0.3, 0.06);                 // two quick ones

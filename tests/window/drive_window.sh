@@ -18,6 +18,8 @@
 #   output_folder  click at (DX, DY) (the Model panel's F12/F9 folder field), type OUTDIR/chosen, Enter, F12
 #   stray_typing over a panel (the left column at DX, DY) M, A, B 0.3 s apart; over the view M A B E P X as
 #                fast as xdotool types (OUTDIR/held.png shows the status line then), then M alone
+#   refuse_then_drag  click at (DX, DY) (a field of the Orientation panel), type 0, 0, 0, 0 and Enter
+#                (refused; OUTDIR/held.png), then drag by (100, 40) over the view (OUTDIR/rest.png 1 s later)
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
 #                1 s after the release (the window's pixels, taken with ImageMagick's import)
@@ -140,6 +142,22 @@ case "$scenario" in
     screenshot "$out/held.png"
     xdotool key --window "$wid" m
     ;;
+  refuse_then_drag)
+    xdotool mousemove --window "$wid" "$dx" "$dy" click 1
+    sleep 0.3
+    xdotool key --window "$wid" ctrl+a
+    xdotool type --window "$wid" "0, 0, 0, 0"
+    xdotool key --window "$wid" Return
+    sleep 0.5
+    screenshot "$out/held.png"
+    # As a person does: the pointer comes to the view before the button goes down (the panels learn
+    # where it is in a frame).
+    xdotool mousemove --window "$wid" 640 400
+    sleep 0.3
+    dx=100 dy=40
+    drag
+    xdotool mouseup 1
+    ;;
   path)
     drag_path
     sleep 0.8  # held still: the still frame is due 0.1 s after the last move
@@ -149,7 +167,7 @@ case "$scenario" in
   *) echo "drive_window.sh: unknown scenario $scenario" >&2; kill "$pid"; exit 2 ;;
 esac
 sleep 1
-if [ "$scenario" = path ]; then screenshot "$out/rest.png"; fi
+case "$scenario" in path | refuse_then_drag) screenshot "$out/rest.png" ;; esac
 echo "title: $(xdotool getwindowname "$wid")" >> "$out/notes"
 # The settings go to the configuration folder, never to the folder the viewer runs in.
 if [ -e "$out/imgui.ini" ]; then echo "imgui.ini in the current folder" >> "$out/notes"; fi

@@ -1,0 +1,52 @@
+// The Orientation panel in the real window: a refused entry shows its reason in the panel's message line
+// without moving a widget below it, and the refused field does not stay frozen red: after a drag it
+// shows the live orientation again.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "window_run.h"
+
+namespace qv {
+namespace {
+
+// The refused field's red background (orientation_panel.cpp: 0.45, 0.12, 0.12) in the left column.
+int refused_red_pixels(const Image& image) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < 360 && x < image.width; ++x) {
+      const Rgba8 p = image.pixel(x, y);
+      if (p.r > 100 && p.r < 130 && p.g > 20 && p.g < 45 && p.b > 20 && p.b < 45) ++n;
+    }
+  return n;
+}
+
+// The rows in [y0, y1) of the left column that differ between the two pictures, as "y:pixels ".
+std::string differing_rows(const Image& a, const Image& b, int y0, int y1) {
+  std::string rows;
+  for (int y = y0; y < y1; ++y) {
+    int n = 0;
+    for (int x = 0; x < 360; ++x) {
+      const Rgba8 p = a.pixel(x, y), q = b.pixel(x, y);
+      n += p.r != q.r || p.g != q.g || p.b != q.b;
+    }
+    if (n) rows += std::to_string(y) + ":" + std::to_string(n) + " ";
+  }
+  return rows;
+}
+
+TEST(WindowFields, ARefusalMovesNoWidgetAndTheRefusedFieldFollowsTheNextDrag) {
+  // At 1280x960 the quaternion field is at (135, 561) and the Copy SPEC / Identity row and the Quaternion algebra header at y 786-830.
+  const WindowRun run = run_window("fields_refuse_then_drag", "refuse_then_drag", 135, 561, "--size 1280x960");
+  ASSERT_EQ(run.held.height, 960);
+  ASSERT_EQ(run.rest.height, 960);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_GT(refused_red_pixels(run.held), 2000) << "the refused field is not shown red";
+  EXPECT_LT(refused_red_pixels(run.rest), 50) << "the refused field stayed red through the drag";
+  EXPECT_GT(degrees_between(run.orientation, glm::dquat(1, 0, 0, 0)), 5.0) << "the drag did not turn the model";
+  EXPECT_EQ(differing_rows(run.held, run.rest, 786, 830), "")
+      << "the buttons below the fields moved between the refusal and the drag";
+}
+
+}  // namespace
+}  // namespace qv
