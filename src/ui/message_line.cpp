@@ -9,9 +9,7 @@ const char* ellipsis() {
   return font && font->FindGlyphNoFallback(0x2026) ? "\xE2\x80\xA6" : "...";
 }
 
-float text_width(std::string_view text) {
-  return ImGui::CalcTextSize(text.data(), text.data() + text.size()).x;
-}
+float text_width(std::string_view text) { return ImGui::CalcTextSize(text.data(), text.data() + text.size()).x; }
 
 // Draws the text on one line, cut to the space left, the whole text in a tooltip when cut.
 void one_line(const std::string& text, const ImVec4& color) {
@@ -52,7 +50,9 @@ void message_line(const std::string& text, const ImVec4& color) {
   one_line(text, color);
 }
 
-void refusal_line(const std::string& reason) { message_line(reason.empty() ? "" : "refused: " + reason, kRefusalColor); }
+void refusal_line(const std::string& reason) {
+  message_line(reason.empty() ? "" : "refused: " + reason, kRefusalColor);
+}
 
 void fitted_text(const std::string& text) { message_line(text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)); }
 

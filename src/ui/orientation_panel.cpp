@@ -78,6 +78,16 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
     s.keep_text[static_cast<int>(OrientationField::quaternion)] = false;
     s.keep_text[static_cast<int>(OrientationField::spec)] = false;
   }
+  // Within kGimbalWarningDeg of lock the Euler field's label line warns (one piece of text: a cut falls
+  // after the number, never inside it).
+  const EulerAngles euler = quat_to_euler(q, convention);
+  const double margin_deg = gimbal_lock_margin_rad(euler.angles_rad.y, convention) * 57.29577951308232;
+  const std::string lock_warning =
+      margin_deg < kGimbalWarningDeg
+          ? std::string("gimbal lock") + (euler.gimbal_lock ? "" : " near") + ": middle angle " +
+                format_number(margin_deg, NumberKind::degrees).str() +
+                "\xC2\xB0 from singular; only the sum or difference of the other two is defined"
+          : std::string();
   for (const Row& row : rows) {
     int i = static_cast<int>(row.field);
     // A refusal or the -q note takes the label's line above its field: no field moves when it comes or goes.
@@ -85,6 +95,8 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
       refusal_line(s.error[i]);
     else if (row.field == OrientationField::quaternion && s.typed_negated)
       message_line(negated_note(*s.typed_negated), kNoteColor);
+    else if (row.field == OrientationField::euler && !lock_warning.empty())
+      message_line(lock_warning, kWarningColor);
     else
       ImGui::TextDisabled("%s", row.label);
     auto& buf = s.text[static_cast<std::size_t>(i)];
@@ -183,18 +195,6 @@ void draw_orientation_panel(const PanelContext& context, PanelState& state, Pane
   }
 
   draw_quaternion_calculator(q, s.calculator, out);
-
-  EulerAngles euler = quat_to_euler(q, convention);
-  double margin_deg = gimbal_lock_margin_rad(euler.angles_rad.y, convention) * 57.29577951308232;
-  if (margin_deg < kGimbalWarningDeg) {
-    ImGui::PushTextWrapPos(0.0f);
-    // One piece of text, so the wrap falls between words and never inside the number.
-    std::string text = std::string("gimbal lock") + (euler.gimbal_lock ? "" : " near") + ": middle angle " +
-                       format_number(margin_deg, NumberKind::degrees).str() +
-                       "\xC2\xB0 from singular; only the sum or difference of the other two is defined";
-    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.2f, 1.0f), "%s", text.c_str());
-    ImGui::PopTextWrapPos();
-  }
 }
 
 }  // namespace qv

@@ -36,7 +36,8 @@ std::string differing_rows(const Image& a, const Image& b, int y0, int y1) {
 }
 
 TEST(WindowFields, ARefusalMovesNoWidgetAndTheRefusedFieldFollowsTheNextDrag) {
-  // At 1280x960 the quaternion field is at (135, 561) and the Copy SPEC / Identity row and the Quaternion algebra header at y 786-830.
+  // At 1280x960 the quaternion field is at (135, 561) and the Copy SPEC / Identity row and the Quaternion algebra
+  // header at y 786-830.
   const WindowRun run = run_window("fields_refuse_then_drag", "refuse_then_drag", 135, 561, "--size 1280x960");
   ASSERT_EQ(run.held.height, 960);
   ASSERT_EQ(run.rest.height, 960);
