@@ -20,6 +20,7 @@
 #                fast as xdotool types (OUTDIR/held.png shows the status line then), then M alone
 #   refuse_then_drag  click at (DX, DY) (a field of the Orientation panel), type 0, 0, 0, 0 and Enter
 #                (refused; OUTDIR/held.png), then drag by (100, 40) over the view (OUTDIR/rest.png 1 s later)
+#   snap         drag by (DX, DY), then S over the view (the snap animates to an axis-aligned orientation)
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
 #                1 s after the release (the window's pixels, taken with ImageMagick's import)
@@ -157,6 +158,12 @@ case "$scenario" in
     dx=100 dy=40
     drag
     xdotool mouseup 1
+    ;;
+  snap)
+    drag
+    xdotool mouseup 1
+    sleep 0.3
+    xdotool key --window "$wid" s
     ;;
   path)
     drag_path

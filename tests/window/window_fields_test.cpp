@@ -1,9 +1,15 @@
 // The Orientation panel in the real window: a refused entry shows its reason in the panel's message line
 // without moving a widget below it, and the refused field does not stay frozen red: after a drag it
-// shows the live orientation again.
+// shows the live orientation again; after S the fields show the snapped orientation, as a headless
+// render of the window's final state does.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "image/png_io.h"
 
 #include "window_run.h"
 
@@ -47,6 +53,31 @@ TEST(WindowFields, ARefusalMovesNoWidgetAndTheRefusedFieldFollowsTheNextDrag) {
   EXPECT_GT(degrees_between(run.orientation, glm::dquat(1, 0, 0, 0)), 5.0) << "the drag did not turn the model";
   EXPECT_EQ(differing_rows(run.held, run.rest, 786, 830), "")
       << "the buttons below the fields moved between the refusal and the drag";
+}
+
+// The quaternion field (1280x800: x 16-326, y 552-572) of the window after a drag and S, and of
+// `quatview render --ui` at the orientation the window ended at (STATE.json): the same text.
+TEST(WindowFields, AfterSnapTheFieldsShowTheSnappedOrientation) {
+  const WindowRun run = run_window("fields_snap", "snap", 300, 40);
+  ASSERT_EQ(run.picture.width, 1280);
+  const glm::dquat& q = run.orientation;
+  EXPECT_LT(degrees_between(q, glm::dquat(std::sqrt(0.5), 0, std::sqrt(0.5), 0)), 1e-6)
+      << "a 300 px drag right snaps to the quarter turn about y";
+  char spec[160];
+  std::snprintf(spec, sizeof spec, "quat:%.17g,%.17g,%.17g,%.17g", q.w, q.x, q.y, q.z);
+  const std::string headless = run.dir + "/headless.png";
+  const std::string command = std::string(QUATVIEW_BINARY) + " render " + QUATVIEW_BUNDLED_MODEL +
+                              " --ui --size 1280x800 --orientation " + spec + " -o " + headless;
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const Expected<Image> expected = read_png(headless);
+  ASSERT_TRUE(expected.has_value());
+  int differ = 0;
+  for (int y = 552; y < 572; ++y)
+    for (int x = 16; x < 326; ++x) {
+      const Rgba8 a = run.picture.pixel(x, y), b = expected->pixel(x, y);
+      differ += a.r != b.r || a.g != b.g || a.b != b.b;
+    }
+  EXPECT_EQ(differ, 0) << "the quaternion field does not show the state's orientation " << spec;
 }
 
 }  // namespace
