@@ -8,6 +8,7 @@
 #include "ui/drift_panel.h"
 #include "ui/gimbal_panel.h"
 #include "ui/interpolation_panel.h"
+#include "ui/interpolation_player.h"
 #include "ui/model_panel.h"
 #include "ui/orientation_panel.h"
 #include "ui/panel_layout.h"
@@ -50,9 +51,23 @@ void draw_panels(PanelContext& context, PanelState& state, PanelOutput& out) {
   const ViewLayout& layout = state.panel_layout.layout;
   // What the panels put in the scene runs whether or not their windows show (Tab hides the windows, not a
   // comparison); the gimbal rings only while the Euler gimbals panel is open.
-  const bool gimbals_open =
-      layout.narrow ? state.panel_layout.narrow_open == gimbals : state.panel_layout.requests[gimbals].open;
-  context.gimbal_panel_open = gimbals_open && !layout.view_alone;
+  const auto is_open = [&](Slot slot) {
+    return layout.narrow ? state.panel_layout.narrow_open == slot : state.panel_layout.requests[slot].open;
+  };
+  context.gimbal_panel_open = is_open(gimbals) && !layout.view_alone;
+  // Closing a panel ends the modes it started, so nothing it did outlives it unseen (Tab, which hides every
+  // panel, and a window too small for panels end nothing).
+  if (show && !layout.view_alone) {
+    if (!is_open(interpolation)) {
+      state.interpolation.compare = CompareMode::off;
+      pause(state.interpolation.player);
+    }
+    if (!is_open(axis)) {
+      AxisDemoSettings& demo = context.viewer->axis_demo;
+      demo.enabled = demo.animate = demo.pick_point = false;
+    }
+    if (!is_open(basis)) context.viewer->basis_pick.pick_point = false;
+  }
   context.viewport_aspect = layout.viewport.h > 0.0f ? layout.viewport.w / layout.viewport.h : 1.0f;
   update_interpolation(context, state, out);
   update_gimbal_panel(context, state, out);

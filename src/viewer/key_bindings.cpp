@@ -7,7 +7,7 @@ const std::vector<KeyBinding>& key_bindings() {
   static const std::vector<KeyBinding> bindings = {
       {"escape", false, false, A::cancel, "Esc", "cancel the drag or spin (restores its start); else close the help"},
       {"q", false, true, A::quit, "Ctrl+Q", "quit (so does the window's close button)"},
-      {"r", false, false, A::reset, "R", "reset orientation and camera"},
+      {"r", false, false, A::reset, "R", "reset orientation, camera and the arbitrary-axis turn"},
       {"z", false, true, A::undo, "Ctrl+Z", "undo the last orientation change (drag, view, reset, snap, typed value)"},
       {"u", false, false, A::undo, "U", "undo"},
       {"y", false, true, A::redo, "Ctrl+Y", "redo"},

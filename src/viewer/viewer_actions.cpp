@@ -46,6 +46,9 @@ void Viewer::perform(ViewerAction action, double t_s) {
       camera_state_ = CameraState{camera_state_.fov_y_deg, 1.0f, glm::vec2(0.0f), CameraState{}.margin,
                                   camera_state_.tilt};  // the tilt is the panels' (the gimbal view)
       pivot_ = bounds_.center;
+      // Everything else that turns the model returns to its start too: the arbitrary-axis turn.
+      settings_.axis_demo.angle_deg = 0.0f;
+      settings_.axis_demo.animate = false;
       set_status("");  // the rotation-centre notice no longer holds
       break;
     case A::undo: trackball_.undo(); break;

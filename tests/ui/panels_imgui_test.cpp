@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "ui/gimbal_panel.h"
+#include "ui/interpolation_player.h"
 #include "ui/panel_settings_ini.h"
 #include "ui/panels.h"
 #include "ui/plot.h"
@@ -122,6 +123,32 @@ TEST_F(PanelsFrame, AMessageComingOrGoingMovesNoWidget) {
     EXPECT_EQ(with_messages[i], quiet[i]) << kPanelTitles[i];
     EXPECT_EQ(quiet_again[i], quiet[i]) << kPanelTitles[i];
   }
+}
+
+// Closing a panel ends the modes it started: the Interpolation panel's comparison (which hides the model)
+// and playback, the Arbitrary axis panel's turn and pick. Hiding every panel with Tab ends nothing.
+TEST_F(PanelsFrame, ClosingAPanelEndsItsModesButTabDoesNot) {
+  frame();
+  open_all();
+  frame();
+  state_.interpolation.compare = CompareMode::strips;
+  play(state_.interpolation.player);
+  AxisDemoSettings& demo = viewer_settings_.axis_demo;
+  demo.enabled = demo.animate = demo.pick_point = true;
+  EXPECT_TRUE(frame().hide_model) << "open, the comparison shows";
+  viewer_settings_.show_panels = false;  // Tab
+  EXPECT_TRUE(frame().hide_model);
+  EXPECT_TRUE(demo.enabled && demo.animate && demo.pick_point);
+  viewer_settings_.show_panels = true;
+  frame();
+  ImGui::SetWindowCollapsed("Interpolation", true);
+  ImGui::SetWindowCollapsed("Arbitrary axis", true);
+  PanelOutput out;
+  for (int i = 0; i < 3; ++i) out = frame();
+  EXPECT_FALSE(out.hide_model) << "the closed panel's comparison still hides the model";
+  EXPECT_EQ(state_.interpolation.compare, CompareMode::off);
+  EXPECT_FALSE(state_.interpolation.player.playing);
+  EXPECT_FALSE(demo.enabled || demo.animate || demo.pick_point);
 }
 
 TEST_F(PanelsFrame, EveryPanelDrawsOpenInEveryMode) {

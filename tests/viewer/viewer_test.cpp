@@ -215,6 +215,20 @@ TEST_F(ViewerTest, ARefusedTypedValueChangesNothingAndSaysWhy) {
   EXPECT_EQ(viewer.status().rfind("orientation refused: ", 0), 0u) << viewer.status();
 }
 
+// R returns to the start view of everything that turns the model: the trackball and the arbitrary-axis turn.
+TEST_F(ViewerTest, ResetAlsoUndoesTheArbitraryAxisTurn) {
+  AxisDemoSettings& demo = viewer.settings().axis_demo;
+  demo.enabled = true;
+  demo.animate = true;
+  demo.angle_deg = 75.0f;
+  drag(60, 20);
+  handle(key("r", t));
+  EXPECT_EQ(q(), glm::quat(1, 0, 0, 0));
+  EXPECT_EQ(demo.angle_deg, 0.0f);
+  EXPECT_FALSE(demo.animate) << "an animated turn would carry on from the start view at once";
+  EXPECT_EQ(viewer.axis_demo_rotation(), glm::quat(1, 0, 0, 0));
+}
+
 TEST_F(ViewerTest, StatusMessagesExpireOrGoWhenTheirFactChanges) {
   viewer.set_status("rotation centre at (1, 2, 3)");
   handle(key("r", 0.1));
