@@ -1,10 +1,10 @@
 #include "ui/axis_panel.h"
-#include "ui/message_line.h"
 
 #include <cmath>
 
 #include <imgui.h>
 
+#include "ui/message_line.h"
 #include "ui/number_format.h"
 #include "ui/value_slider.h"
 

@@ -1,8 +1,8 @@
 #include "ui/drift_panel.h"
-#include "ui/message_line.h"
 
 #include <imgui.h>
 
+#include "ui/message_line.h"
 #include "ui/number_format.h"
 #include "ui/plot.h"
 #include "ui/value_slider.h"

@@ -1,5 +1,4 @@
 #include "ui/gimbal_panel.h"
-#include "ui/message_line.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include "math/quaternion.h"
 #include "ui/four_gimbals.h"
 #include "ui/gimbal_rings.h"
+#include "ui/message_line.h"
 #include "ui/number_format.h"
 #include "ui/orientation_panel.h"
 

@@ -1,5 +1,4 @@
 #include "ui/interpolation_panel.h"
-#include "ui/message_line.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include "math/axis_angle.h"
 #include "math/quaternion.h"
 #include "math/rotation_spec.h"
+#include "ui/message_line.h"
 #include "ui/number_format.h"
 #include "ui/orientation_panel.h"
 #include "ui/plot.h"

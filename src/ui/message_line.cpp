@@ -11,10 +11,14 @@ const char* ellipsis() {
 
 float text_width(std::string_view text) { return ImGui::CalcTextSize(text.data(), text.data() + text.size()).x; }
 
+bool starts_character(std::string_view text, std::size_t at) {
+  return at >= text.size() || (static_cast<unsigned char>(text[at]) & 0xC0) != 0x80;
+}
+
 // Draws the text on one line, cut to the space left, the whole text in a tooltip when cut.
-void one_line(const std::string& text, const ImVec4& color) {
+void one_line(const std::string& text, const ImVec4& color, CutAt cut = CutAt::end) {
   const float room = ImGui::GetContentRegionAvail().x;
-  const std::string shown = fit_to_width(text, room, ellipsis(), text_width);
+  const std::string shown = fit_to_width(text, room, ellipsis(), text_width, cut);
   ImGui::PushStyleColor(ImGuiCol_Text, color);
   ImGui::TextUnformatted(shown.c_str());
   ImGui::PopStyleColor();
@@ -30,12 +34,18 @@ void one_line(const std::string& text, const ImVec4& color) {
 }  // namespace
 
 std::string fit_to_width(std::string_view text, float max_width, std::string_view ellipsis,
-                         const std::function<float(std::string_view)>& width_of) {
+                         const std::function<float(std::string_view)>& width_of, CutAt cut) {
   if (width_of(text) <= max_width) return std::string(text);
   const float room = max_width - width_of(ellipsis);
+  if (cut == CutAt::start) {
+    for (std::size_t begin = 1; begin <= text.size(); ++begin)
+      if (starts_character(text, begin) && width_of(text.substr(begin)) <= room)
+        return std::string(ellipsis) + std::string(text.substr(begin));
+    return std::string(ellipsis);
+  }
   std::size_t best = 0;
   for (std::size_t end = 1; end <= text.size(); ++end) {
-    if (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) continue;  // mid-character
+    if (!starts_character(text, end)) continue;  // mid-character
     if (width_of(text.substr(0, end)) > room) break;
     best = end;
   }
@@ -53,6 +63,8 @@ void message_line(const std::string& text, const ImVec4& color) {
 void refusal_line(const std::string& reason) {
   message_line(reason.empty() ? "" : "refused: " + reason, kRefusalColor);
 }
+
+void fitted_path(const std::string& path, const ImVec4& color) { one_line(path, color, CutAt::start); }
 
 void fitted_text(const std::string& text) { message_line(text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)); }
 

@@ -23,10 +23,14 @@ void message_line(const std::string& text, const ImVec4& color);
 void refusal_line(const std::string& reason);
 // One line of plain (disabled-colour) text, cut the same way: labels and notes that must not wrap.
 void fitted_text(const std::string& text);
+// A file path on one line: cut at its start ("…/assets/model.glb"), so the file name always shows.
+void fitted_path(const std::string& path, const ImVec4& color);
 
-// The longest start of `text` (whole UTF-8 characters) that, followed by `ellipsis`, is at most
-// `max_width` wide as `width_of` measures; `text` itself when it fits.
+enum class CutAt { end, start };
+// The longest start (CutAt::end) or end (CutAt::start) of `text` in whole UTF-8 characters that, with
+// `ellipsis` in place of the rest, is at most `max_width` wide as `width_of` measures; `text` itself
+// when it fits.
 std::string fit_to_width(std::string_view text, float max_width, std::string_view ellipsis,
-                         const std::function<float(std::string_view)>& width_of);
+                         const std::function<float(std::string_view)>& width_of, CutAt cut = CutAt::end);
 
 }  // namespace qv

@@ -1,6 +1,6 @@
 #include "ui/model_panel.h"
-#include "ui/message_line.h"
 
+#include "ui/message_line.h"
 #include "ui/number_format.h"
 
 #include <cstdio>
@@ -15,12 +15,10 @@ namespace qv {
 
 void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutput& out) {
   const ModelInfo& m = context.model;
-  ImGui::PushTextWrapPos(0.0f);
   if (m.path.empty())
     ImGui::TextDisabled("no model");
   else
-    ImGui::Text("%s", m.path.c_str());
-  ImGui::PopTextWrapPos();
+    fitted_path(m.path, ImGui::GetStyleColorVec4(ImGuiCol_Text));
   if (!m.path.empty()) {
     ImGui::Text("%s: %llu vertices, %llu triangles", m.container.empty() ? "model" : m.container.c_str(),
                 static_cast<unsigned long long>(m.vertex_count), static_cast<unsigned long long>(m.triangle_count));

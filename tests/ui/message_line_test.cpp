@@ -37,5 +37,15 @@ TEST(FitToWidth, NeverCutsAUtf8Character) {
   }
 }
 
+// A path keeps its end: the file name shows, the folders go first.
+TEST(FitToWidth, APathIsCutAtItsStart) {
+  const std::string path = "/home/j\xC3\xB6rg/models/Fl\xC3\xBCgel.glb";  // 27 code points
+  EXPECT_EQ(fit_to_width(path, 30.0f, "\xE2\x80\xA6", code_points, CutAt::start), path);
+  EXPECT_EQ(fit_to_width(path, 18.0f, "\xE2\x80\xA6", code_points, CutAt::start),
+            "\xE2\x80\xA6models/Fl\xC3\xBCgel.glb");
+  EXPECT_EQ(fit_to_width(path, 9.0f, "\xE2\x80\xA6", code_points, CutAt::start), "\xE2\x80\xA6\xC3\xBCgel.glb")
+      << "never half of the two bytes of the u umlaut";
+}
+
 }  // namespace
 }  // namespace qv

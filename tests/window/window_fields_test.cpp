@@ -1,10 +1,11 @@
 // The Orientation panel in the real window: a refused entry shows its reason in the panel's message line
 // without moving a widget below it, and the refused field does not stay frozen red: after a drag it
 // shows the live orientation again; after S the fields show the snapped orientation, as a headless
-// render of the window's final state does.
+// render of the window's final state does; closing the Interpolation panel ends its comparison.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,34 @@ TEST(WindowFields, AfterSnapTheFieldsShowTheSnappedOrientation) {
       differ += a.r != b.r || a.g != b.g || a.b != b.b;
     }
   EXPECT_EQ(differ, 0) << "the quaternion field does not show the state's orientation " << spec;
+}
+
+// The window opens with the Interpolation panel open on strips over t (a prepared imgui.ini): the model
+// is hidden behind the strips. A click on the panel's title closes it: the comparison ends, the model is
+// back nose-on at the view's centre and the settings file keeps the comparison off.
+TEST(WindowFields, ClosingTheInterpolationPanelEndsItsComparison) {
+  const PreparedConfig config("fields_close_interpolation");
+  std::ofstream(config.settings_file()) << "[Window][Interpolation]\nCollapsed=0\n\n[quatview][Panels]\ncompare=2\n";
+  // 1280x800: the right column's second title, under Euler gimbals.
+  const WindowRun run = run_window("fields_close_interpolation", "click", 1000, 40);
+  ASSERT_EQ(run.picture.width, 1280);
+  const std::string ini = read_text(config.settings_file());
+  EXPECT_NE(ini.find("\ncompare=0"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("[Window][Interpolation]\nPos="), std::string::npos);
+  // The nose cone (saturated red) nose-on below the view's centre (the view lies between x 356 and 924).
+  const auto nose_red = [](const Image& picture) {
+    int red = 0;
+    for (int y = 430; y < 470; ++y)
+      for (int x = 620; x < 660; ++x) {
+        const Rgba8 p = picture.pixel(x, y);
+        red += p.r > 150 && p.g < 90 && p.b < 90;
+      }
+    return red;
+  };
+  ASSERT_EQ(run.held.width, 1280);
+  EXPECT_LT(nose_red(run.held), 100) << "the strips did not hide the model before the click";
+  const int red = nose_red(run.picture);
+  EXPECT_GT(red, 800) << "the model is not back at the view's centre";
 }
 
 }  // namespace

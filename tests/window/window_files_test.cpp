@@ -30,22 +30,6 @@ std::set<std::string> files_in(const std::string& folder) {
   return names;
 }
 
-// A config prepared before the run (drive_window.sh keeps it with QUATVIEW_KEEP_CONFIG=1).
-class PreparedConfig {
- public:
-  explicit PreparedConfig(const std::string& name) : dir_(output_path(name)) {
-    fs::remove_all(dir_ + "/config");
-    fs::create_directories(settings_folder());
-    ::setenv("QUATVIEW_KEEP_CONFIG", "1", 1);
-  }
-  ~PreparedConfig() { ::unsetenv("QUATVIEW_KEEP_CONFIG"); }
-  std::string settings_folder() const { return dir_ + "/config/quatview"; }
-  std::string settings_file() const { return settings_folder() + "/imgui.ini"; }
-
- private:
-  std::string dir_;
-};
-
 TEST(WindowFiles, SettingsGoToTheConfigFolderWithRecentFilesAbsolute) {
   const WindowRun run = run_window("files_settings", "still");
   EXPECT_EQ(run.exit_code, 0);
@@ -110,13 +94,13 @@ TEST(WindowFiles, ScreenshotsNeverShareANameAndF9KeepsTheRecordingOfRecord) {
 TEST(WindowFiles, AFolderTypedInTheModelPanelIsWhereScreenshotsGoAndIsKept) {
   const PreparedConfig config("files_folder");
   {
-    // The Model panel open (its field is then at (1100, 437) in the 1280x800 window).
+    // The Model panel open (its field is then at (1100, 453) in the 1280x800 window).
     std::FILE* ini = std::fopen(config.settings_file().c_str(), "w");
     ASSERT_NE(ini, nullptr);
     std::fputs("[Window][Model]\nCollapsed=0\n", ini);
     std::fclose(ini);
   }
-  const WindowRun run = run_window("files_folder", "output_folder", 1100, 437);
+  const WindowRun run = run_window("files_folder", "output_folder", 1100, 453);
   EXPECT_EQ(run.exit_code, 0);
   const std::set<std::string> names = files_in(run.dir + "/chosen");
   ASSERT_EQ(names.size(), 1u) << read_text(run.dir + "/stderr");

@@ -20,6 +20,14 @@ std::string output_path(const std::string& name) {
   return test_output_dir() + "/" + name;
 }
 
+PreparedConfig::PreparedConfig(const std::string& name) : dir_(output_path(name)) {
+  std::filesystem::remove_all(dir_ + "/config");
+  std::filesystem::create_directories(settings_folder());
+  ::setenv("QUATVIEW_KEEP_CONFIG", "1", 1);
+}
+
+PreparedConfig::~PreparedConfig() { ::unsetenv("QUATVIEW_KEEP_CONFIG"); }
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;

@@ -30,6 +30,19 @@ WindowRun run_window(const std::string& name, const std::string& scenario, int d
                      const std::string& quatview_arguments = "");
 
 std::string output_path(const std::string& name);
+
+// A config prepared before the run (drive_window.sh keeps it with QUATVIEW_KEEP_CONFIG=1): made empty
+// at construction, kept for the runs while it lives.
+class PreparedConfig {
+ public:
+  explicit PreparedConfig(const std::string& name);
+  ~PreparedConfig();
+  std::string settings_folder() const { return dir_ + "/config/quatview"; }
+  std::string settings_file() const { return settings_folder() + "/imgui.ini"; }
+
+ private:
+  std::string dir_;
+};
 std::string read_text(const std::string& path);
 
 // The orientation in a STATE.json (the rotation report's "quat_wxyz").
