@@ -1,8 +1,13 @@
 #include "hosts/imgui_layer.h"
 
+#include <iostream>
+#include <string>
+
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+
+#include "hosts/panel_font.h"
 #include "platform/glfw_window.h"
 #include "render/gl_loader.h"
 
@@ -25,12 +30,11 @@ Expected<void> ImGuiLayer::init(GlfwWindow* window, float content_scale) {
   ImGui::GetStyle().ItemSpacing.y = 3.0f;  // the left column's two panels fit 800 units of height
   // HiDPI: the font drawn at its size in pixels (not a stretched 13 px atlas), every padding scaled alike.
   const float scale = content_scale >= 1.5f ? 2.0f : 1.0f;
-  if (scale != 1.0f) {
-    ImFontConfig font;
-    font.SizePixels = 13.0f * scale;
-    io.Fonts->AddFontDefault(&font);
-    ImGui::GetStyle().ScaleAllSizes(scale);
-  }
+  std::string no_wide_font;
+  if (!add_panel_font(*io.Fonts, 13.0f * scale, kWideFontPath, no_wide_font))
+    std::cerr << "quatview: " << kWideFontPath << ": " << no_wide_font
+              << "; the panels show only ImGui's own glyphs (scripts/deps installs fonts-dejavu-core)\n";
+  if (scale != 1.0f) ImGui::GetStyle().ScaleAllSizes(scale);
   if (window) {
     if (!ImGui_ImplGlfw_InitForOpenGL(window->handle(), true)) {
       ImGui::DestroyContext();
