@@ -64,6 +64,10 @@ void refusal_line(const std::string& reason) {
   message_line(reason.empty() ? "" : "refused: " + reason, kRefusalColor);
 }
 
+std::string fitted_label(const std::string& text, float width, CutAt cut) {
+  return fit_to_width(text, width, ellipsis(), text_width, cut);
+}
+
 void fitted_path(const std::string& path, const ImVec4& color) { one_line(path, color, CutAt::start); }
 
 void fitted_text(const std::string& text) { message_line(text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)); }

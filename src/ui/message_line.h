@@ -27,6 +27,8 @@ void fitted_text(const std::string& text);
 void fitted_path(const std::string& path, const ImVec4& color);
 
 enum class CutAt { end, start };
+// `text` cut to `width` in the current font, as the lines above cut it (for a widget's own label).
+std::string fitted_label(const std::string& text, float width, CutAt cut);
 // The longest start (CutAt::end) or end (CutAt::start) of `text` in whole UTF-8 characters that, with
 // `ellipsis` in place of the rest, is at most `max_width` wide as `width_of` measures; `text` itself
 // when it fits.

@@ -91,11 +91,17 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
   if (!s.recent.empty()) {
     ImGui::TextDisabled("recent");
     // The model shown is the newest entry (draw_panels puts each model that loads first, made absolute).
+    // Each on one line cut at its start, so the file names show; the whole path in its tooltip.
+    const float width = ImGui::GetContentRegionAvail().x;
     for (const std::string& path : s.recent) {
-      if (ImGui::Selectable(path.c_str(), &path == &s.recent.front() && !m.path.empty())) {
+      ImGui::PushID(&path);
+      const std::string shown = fitted_label(path, width, CutAt::start);
+      if (ImGui::Selectable(shown.c_str(), &path == &s.recent.front() && !m.path.empty())) {
         out.open_path = path;
         std::strncpy(s.path.data(), path.c_str(), s.path.size() - 1);
       }
+      if (shown != path && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
+      ImGui::PopID();
     }
   }
   ImGui::TextDisabled("or drop a file on the window");
