@@ -89,6 +89,7 @@ double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2
     if (observer.after_event) observer.after_event(e, viewer);
   }
   if (!pause_before(std::numeric_limits<double>::infinity())) return t;
+  viewer.end_of_input(t);  // a letter key on the last line acts at the end, not never
   viewer.advance(t);
   return t;
 }

@@ -45,8 +45,12 @@ TypingFilter::Outcome TypingFilter::add(const InputEvent& key) {
 std::vector<InputEvent> TypingFilter::take_due(double t_s, double& due_s) {
   if (held_.empty() || t_s < due_s_) return {};
   due_s = due_s_;
+  return take_held();
+}
+
+std::vector<InputEvent> TypingFilter::take_held() {
   counted_ = 0;
-  passing_ = true;
+  passing_ = !held_.empty();
   return std::exchange(held_, {});
 }
 

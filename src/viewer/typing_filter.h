@@ -34,6 +34,8 @@ class TypingFilter {
   // The held keys due at t_s (no key followed within max_gap_s): mode keys, oldest first. `due_s` is when
   // they fell due, the time they act at (the window's frame and a replay's next line agree on it).
   std::vector<InputEvent> take_due(double t_s, double& due_s);
+  // Every held key at once, due or not (no input follows).
+  std::vector<InputEvent> take_held();
   bool holding() const { return !held_.empty(); }
   // The keys dropped by the current (or last) burst.
   int dropped() const { return dropped_; }

@@ -240,6 +240,11 @@ void Viewer::handle_key(const InputEvent& e, bool pointer_over_panel, bool text_
   }
 }
 
+void Viewer::end_of_input(double t_s) {
+  for (const InputEvent& key : typing_.take_held())
+    if (const KeyBinding* binding = find_binding(key.key, key.mods)) perform(binding->action, t_s);
+}
+
 void Viewer::perform_due_keys(double t_s) {
   double due_s = 0.0;
   for (const InputEvent& key : typing_.take_due(t_s, due_s))

@@ -95,6 +95,8 @@ class Viewer {
   // Returns whether the event changed anything the picture shows.
   bool handle(const InputEvent& event, bool ui_captured_mouse = false, bool ui_captured_keyboard = false);
   void perform(ViewerAction action, double t_s);
+  // No more input follows (a replayed script's end): the letter keys still held act now, at t_s.
+  void end_of_input(double t_s);
   // The window's size in window units (the host reports it in frame(); a replay by resize events).
   void set_window_size(glm::ivec2 window_size);
   glm::ivec2 window_size() const { return window_size_; }

@@ -120,10 +120,11 @@ TEST(ScriptReplay, KeysUndoRedoResetAndSnapAreTheWindowsKeys) {
             dragged);
   EXPECT_EQ(replay(drag + "{\"t\":1,\"event\":\"key\",\"key\":\"r\"}\n").trackball().orientation(),
             glm::quat(1, 0, 0, 0));
-  // The snap animation takes 0.5 s: half way at t = 1.25, exactly canonical (here the identity) by 1.5.
+  // S acts 0.1 s after its line (a letter key waits to see it is no typing: viewer/typing_filter.h) and
+  // the snap animation takes 0.5 s: half way at t = 1.35, exactly canonical (here the identity) by 1.6.
   const std::string snap = drag + "{\"t\":1,\"event\":\"key\",\"key\":\"s\"}\n";
-  EXPECT_TRUE(replay(snap + "{\"t\":1.25,\"event\":\"frame\"}\n").trackball().snapping());
-  const Replayed done = replay(snap + "{\"t\":1.5,\"event\":\"frame\"}\n");
+  EXPECT_TRUE(replay(snap + "{\"t\":1.35,\"event\":\"frame\"}\n").trackball().snapping());
+  const Replayed done = replay(snap + "{\"t\":1.6,\"event\":\"frame\"}\n");
   EXPECT_FALSE(done.trackball().snapping());
   EXPECT_EQ(done.trackball().orientation(), glm::quat(1, 0, 0, 0));
 }

@@ -84,6 +84,15 @@ drag_path() {
   }' | xdotool -
 }
 
+# Click the text field at ($1, $2), replace its text by $3 and press Enter.
+type_into_field() {
+  xdotool mousemove --window "$wid" "$1" "$2" click 1
+  sleep 0.3
+  xdotool key --window "$wid" ctrl+a
+  xdotool type --window "$wid" "$3"
+  xdotool key --window "$wid" Return
+}
+
 screenshot() {
   import -window "$wid" "$1"
 }
@@ -106,11 +115,7 @@ case "$scenario" in
     if kill -0 "$pid" 2>/dev/null; then echo "alive after Esc" >> "$out/notes"; fi
     ;;
   type_euler)
-    xdotool mousemove --window "$wid" 135 675 click 1
-    sleep 0.3
-    xdotool key --window "$wid" ctrl+a
-    xdotool type --window "$wid" "10, 20, 30"
-    xdotool key --window "$wid" Return
+    type_into_field 135 675 "10, 20, 30"
     ;;
   screenshots)
     xdotool mousemove --window "$wid" 640 400
@@ -120,11 +125,7 @@ case "$scenario" in
     done
     ;;
   output_folder)
-    xdotool mousemove --window "$wid" "$dx" "$dy" click 1
-    sleep 0.3
-    xdotool key --window "$wid" ctrl+a
-    xdotool type --window "$wid" "$out/chosen"
-    xdotool key --window "$wid" Return
+    type_into_field "$dx" "$dy" "$out/chosen"
     sleep 0.3
     xdotool mousemove --window "$wid" 640 400
     sleep 0.2
@@ -145,11 +146,7 @@ case "$scenario" in
     xdotool key --window "$wid" m
     ;;
   refuse_then_drag)
-    xdotool mousemove --window "$wid" "$dx" "$dy" click 1
-    sleep 0.3
-    xdotool key --window "$wid" ctrl+a
-    xdotool type --window "$wid" "0, 0, 0, 0"
-    xdotool key --window "$wid" Return
+    type_into_field "$dx" "$dy" "0, 0, 0, 0"
     sleep 0.5
     screenshot "$out/held.png"
     # As a person does: the pointer comes to the view before the button goes down (the panels learn
