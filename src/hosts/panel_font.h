@@ -1,6 +1,6 @@
 // panel_font.h: the panels' font. Dear ImGui's own (ProggyClean: pixel-exact at 13 px, the font of the
 // panel goldens) keeps every glyph it has; DejaVu Sans Mono (Debian's fonts-dejavu-core) is merged in for
-// what it lacks: the rest of Latin, Greek and Cyrillic (a path such as /home/jörg/Flügel.glb or a model's
+// what it lacks: the rest of Latin, Greek and Cyrillic (a path such as jörg/Flügel.glb or a model's
 // names), the ellipsis "…" that ends a cut message, arrows and mathematical signs. Without the DejaVu file
 // (or with one that is no regular file) the panels keep the default font alone and say so on stderr once.
 #pragma once

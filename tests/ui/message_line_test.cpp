@@ -25,8 +25,8 @@ TEST(FitToWidth, ALongerTextEndsInTheEllipsisWithinTheWidth) {
 }
 
 TEST(FitToWidth, NeverCutsAUtf8Character) {
-  // /home/jörg/Flügel.glb: ö and ü are two bytes each.
-  const std::string path = "/home/j\xC3\xB6rg/Fl\xC3\xBCgel.glb";
+  // /srv/jörg/Flügel.glb: ö and ü are two bytes each.
+  const std::string path = "/srv/j\xC3\xB6rg/Fl\xC3\xBCgel.glb";
   for (float width = 1.0f; width < 22.0f; width += 1.0f) {
     const std::string cut = fit_to_width(path, width, "\xE2\x80\xA6", code_points);
     EXPECT_LE(code_points(cut), width) << cut;
@@ -39,7 +39,7 @@ TEST(FitToWidth, NeverCutsAUtf8Character) {
 
 // A path keeps its end: the file name shows, the folders go first.
 TEST(FitToWidth, APathIsCutAtItsStart) {
-  const std::string path = "/home/j\xC3\xB6rg/models/Fl\xC3\xBCgel.glb";  // 27 code points
+  const std::string path = "/srv/j\xC3\xB6rg/models/Fl\xC3\xBCgel.glb";  // 26 code points
   EXPECT_EQ(fit_to_width(path, 30.0f, "\xE2\x80\xA6", code_points, CutAt::start), path);
   EXPECT_EQ(fit_to_width(path, 18.0f, "\xE2\x80\xA6", code_points, CutAt::start),
             "\xE2\x80\xA6models/Fl\xC3\xBCgel.glb");
