@@ -71,7 +71,20 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     }
   }
   if (m.loading) ImGui::ProgressBar(m.loading_progress, ImVec2(-1.0f, 0.0f), "loading");
-  if (!m.warnings.empty() && ImGui::TreeNode("warnings", "%d warning(s)", static_cast<int>(m.warnings.size()))) {
+  // Collapsed, the header still names the first warning (cut to its line, all of them in the tooltip).
+  bool warnings_open = false;
+  if (!m.warnings.empty()) {
+    const std::string header = std::to_string(m.warnings.size()) + " warning(s): " + m.warnings.front();
+    const float room = ImGui::GetContentRegionAvail().x - ImGui::GetTreeNodeToLabelSpacing();
+    const std::string shown = fitted_label(header, room, CutAt::end);
+    warnings_open = ImGui::TreeNode("warnings", "%s", shown.c_str());
+    if (ImGui::IsItemHovered()) {
+      std::string all;
+      for (const std::string& w : m.warnings) all += (all.empty() ? "" : "\n") + w;
+      ImGui::SetTooltip("%s", all.c_str());
+    }
+  }
+  if (warnings_open) {
     ImGui::PushTextWrapPos(0.0f);
     for (const std::string& w : m.warnings) ImGui::BulletText("%s", w.c_str());
     ImGui::PopTextWrapPos();
