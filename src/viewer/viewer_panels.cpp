@@ -26,6 +26,8 @@ void draw_help(Viewer& viewer, const ScreenRect& view) {
   if (ImGui::Begin("Keys and mouse", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("Left drag: rotate   Shift+left drag: rotate about one axis   Right/middle drag: pan");
     ImGui::TextUnformatted("Wheel: zoom   Double-click: rotation centre at the picked point   Drop a file: open");
+    ImGui::TextDisabled("Letter, digit, + and - keys act with the pointer over the view, not over a panel;");
+    ImGui::TextDisabled("4 or more less than 0.1 s apart are typing and none acts. Ctrl, F-keys, Esc, Tab: anywhere.");
     ImGui::Separator();
     if (ImGui::BeginTable("keys", 3, ImGuiTableFlags_RowBg)) {
       ImGui::TableSetupColumn("key");
