@@ -14,7 +14,6 @@
 #include "viewer/file_camera.h"
 #include "viewer/overlay_lines.h"
 #include "viewer/scene_key.h"
-#include "viewer/typing_filter.h"
 
 namespace qv {
 namespace {
@@ -214,41 +213,6 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
   if (e.type == T::release) last_motion_s_ = -1e9;
   dirty_ = dirty_ || was_dirty;
   return changed;
-}
-
-void Viewer::handle_key(const InputEvent& e, bool pointer_over_panel, bool text_field_active) {
-  const KeyBinding* binding = find_binding(e.key, e.mods);
-  // Only quitting is never taken from the user.
-  if (panels_keep_key(e, pointer_over_panel, text_field_active)) {
-    if (binding && binding->action == ViewerAction::quit) perform(binding->action, e.time_s);
-    return;
-  }
-  if (!is_text_key(e)) {
-    if (binding) perform(binding->action, e.time_s);
-    return;
-  }
-  switch (typing_.add(e)) {
-    case TypingFilter::Outcome::now:
-      if (binding) perform(binding->action, e.time_s);
-      break;
-    case TypingFilter::Outcome::held: break;
-    case TypingFilter::Outcome::dropped:
-      set_status("typing ignored: " + std::to_string(typing_.dropped()) + " keys less than " +
-                 std::to_string(static_cast<int>(TypingFilter::max_gap_s * 1000)) +
-                 " ms apart are text, not mode keys (click a field to type into it)");
-      break;
-  }
-}
-
-void Viewer::end_of_input(double t_s) {
-  for (const InputEvent& key : typing_.take_held())
-    if (const KeyBinding* binding = find_binding(key.key, key.mods)) perform(binding->action, t_s);
-}
-
-void Viewer::perform_due_keys(double t_s) {
-  double due_s = 0.0;
-  for (const InputEvent& key : typing_.take_due(t_s, due_s))
-    if (const KeyBinding* binding = find_binding(key.key, key.mods)) perform(binding->action, due_s);
 }
 
 void Viewer::set_window_size(glm::ivec2 window_size) {

@@ -1,9 +1,10 @@
-// The viewer's actions: what each key of the key table (and each panel button, which sends the same key)
-// does to the orientation, the trackball settings, the camera and the host.
+// The viewer's actions: which keys reach the view, and what each key of the key table (and each panel
+// button, which sends the same key) does to the orientation, the trackball settings, the camera and the host.
 #include <cstdio>
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "viewer/typing_filter.h"
 #include "viewer/viewer.h"
 
 namespace qv {
@@ -23,6 +24,45 @@ void Viewer::set_view(const glm::quat& orientation) {
   trackball_.turn_to(orientation);  // one undo step, like a drag
   dirty_ = true;
 }
+
+// --- Keys: where the pointer is, and typing that missed its field (typing_filter.h) ---
+
+void Viewer::handle_key(const InputEvent& e, bool pointer_over_panel, bool text_field_active) {
+  const KeyBinding* binding = find_binding(e.key, e.mods);
+  // Only quitting is never taken from the user.
+  if (panels_keep_key(e, pointer_over_panel, text_field_active)) {
+    if (binding && binding->action == ViewerAction::quit) perform(binding->action, e.time_s);
+    return;
+  }
+  if (!is_text_key(e)) {
+    if (binding) perform(binding->action, e.time_s);
+    return;
+  }
+  switch (typing_.add(e)) {
+    case TypingFilter::Outcome::now:
+      if (binding) perform(binding->action, e.time_s);
+      break;
+    case TypingFilter::Outcome::held: break;
+    case TypingFilter::Outcome::dropped:
+      set_status("typing ignored: " + std::to_string(typing_.dropped()) + " keys less than " +
+                 std::to_string(static_cast<int>(TypingFilter::max_gap_s * 1000)) +
+                 " ms apart are text, not mode keys (click a field to type into it)");
+      break;
+  }
+}
+
+void Viewer::end_of_input(double t_s) {
+  for (const InputEvent& key : typing_.take_held())
+    if (const KeyBinding* binding = find_binding(key.key, key.mods)) perform(binding->action, t_s);
+}
+
+void Viewer::perform_due_keys(double t_s) {
+  double due_s = 0.0;
+  for (const InputEvent& key : typing_.take_due(t_s, due_s))
+    if (const KeyBinding* binding = find_binding(key.key, key.mods)) perform(binding->action, due_s);
+}
+
+// --- Actions ---
 
 void Viewer::perform(ViewerAction action, double t_s) {
   using A = ViewerAction;
