@@ -1,5 +1,6 @@
 #include "ui/model_panel.h"
 
+#include "ui/message_line.h"
 #include "ui/number_format.h"
 
 #include <cstdio>
@@ -14,12 +15,10 @@ namespace qv {
 
 void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutput& out) {
   const ModelInfo& m = context.model;
-  ImGui::PushTextWrapPos(0.0f);
   if (m.path.empty())
     ImGui::TextDisabled("no model");
   else
-    ImGui::Text("%s", m.path.c_str());
-  ImGui::PopTextWrapPos();
+    fitted_path(m.path, ImGui::GetStyleColorVec4(ImGuiCol_Text));
   if (!m.path.empty()) {
     ImGui::Text("%s: %llu vertices, %llu triangles", m.container.empty() ? "model" : m.container.c_str(),
                 static_cast<unsigned long long>(m.vertex_count), static_cast<unsigned long long>(m.triangle_count));
@@ -54,9 +53,7 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     }
     ImGui::TextDisabled("%s triangles", line);
   } else if (!m.path.empty() && !m.levels_note.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("moving: %s", m.levels_note.c_str());  // "full mesh (why)"
-    ImGui::PopTextWrapPos();
+    fitted_text("moving: " + m.levels_note);  // "full mesh (why)"
   }
   if (!m.cameras.empty()) {
     // The framing, then each camera of the file (C steps through them the same way).
@@ -74,17 +71,26 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     }
   }
   if (m.loading) ImGui::ProgressBar(m.loading_progress, ImVec2(-1.0f, 0.0f), "loading");
-  if (!m.warnings.empty() && ImGui::TreeNode("warnings", "%d warning(s)", static_cast<int>(m.warnings.size()))) {
+  // Collapsed, the header still names the first warning (cut to its line, all of them in the tooltip).
+  bool warnings_open = false;
+  if (!m.warnings.empty()) {
+    const std::string header = std::to_string(m.warnings.size()) + " warning(s): " + m.warnings.front();
+    const float room = ImGui::GetContentRegionAvail().x - ImGui::GetTreeNodeToLabelSpacing();
+    const std::string shown = fitted_label(header, room, CutAt::end);
+    warnings_open = ImGui::TreeNode("warnings", "%s", shown.c_str());
+    if (ImGui::IsItemHovered()) {
+      std::string all;
+      for (const std::string& w : m.warnings) all += (all.empty() ? "" : "\n") + w;
+      ImGui::SetTooltip("%s", all.c_str());
+    }
+  }
+  if (warnings_open) {
     ImGui::PushTextWrapPos(0.0f);
     for (const std::string& w : m.warnings) ImGui::BulletText("%s", w.c_str());
     ImGui::PopTextWrapPos();
     ImGui::TreePop();
   }
-  if (!m.status.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.45f, 1.0f), "%s", m.status.c_str());
-    ImGui::PopTextWrapPos();
-  }
+  message_line(m.status, ImVec4(1.0f, 0.6f, 0.45f, 1.0f));
 
   ImGui::Separator();
   bool entered = ImGui::InputTextWithHint("##path", ".gltf or .glb path", s.path.data(), s.path.size(),
@@ -98,11 +104,17 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
   if (!s.recent.empty()) {
     ImGui::TextDisabled("recent");
     // The model shown is the newest entry (draw_panels puts each model that loads first, made absolute).
+    // Each on one line cut at its start, so the file names show; the whole path in its tooltip.
+    const float width = ImGui::GetContentRegionAvail().x;
     for (const std::string& path : s.recent) {
-      if (ImGui::Selectable(path.c_str(), &path == &s.recent.front() && !m.path.empty())) {
+      ImGui::PushID(&path);
+      const std::string shown = fitted_label(path, width, CutAt::start);
+      if (ImGui::Selectable(shown.c_str(), &path == &s.recent.front() && !m.path.empty())) {
         out.open_path = path;
         std::strncpy(s.path.data(), path.c_str(), s.path.size() - 1);
       }
+      if (shown != path && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
+      ImGui::PopID();
     }
   }
   ImGui::TextDisabled("or drop a file on the window");

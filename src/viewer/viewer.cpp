@@ -132,6 +132,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
   now_s_ = std::max(now_s_, e.time_s);
   const bool was_dirty = dirty_;
   dirty_ = false;
+  perform_due_keys(e.time_s);
   // A spin or snap stands where it is at the event's own time, not at the last frame's.
   if (trackball_.spinning() || trackball_.snapping()) dirty_ = trackball_.update(e.time_s);
   glm::vec2 px = e.position();
@@ -188,12 +189,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
       camera_state_.zoom = clamp_zoom(camera_state_.zoom * std::pow(1.1f, static_cast<float>(e.scroll_y)));
       dirty_ = true;
       break;
-    case InputEvent::Type::key:
-      if (const KeyBinding* binding = find_binding(e.key, e.mods)) {
-        // A text field keeps its keys; only quitting is never taken from the user.
-        if (!ui_captured_keyboard || binding->action == ViewerAction::quit) perform(binding->action, e.time_s);
-      }
-      break;
+    case InputEvent::Type::key: handle_key(e, ui_captured_mouse, ui_captured_keyboard); break;
     case InputEvent::Type::drop: open_model(e.text); break;
     case InputEvent::Type::resize: set_window_size({e.width, e.height}); break;
     case InputEvent::Type::orient: {
@@ -281,7 +277,8 @@ HostRequests Viewer::take_requests() {
 
 bool Viewer::animating() const {
   return trackball_.spinning() || trackball_.snapping() || loader_.busy() ||
-         (settings_.axis_demo.enabled && settings_.axis_demo.animate) || animation_requested_ || pick_pending_;
+         (settings_.axis_demo.enabled && settings_.axis_demo.animate) || animation_requested_ || pick_pending_ ||
+         typing_.holding();
 }
 
 glm::quat Viewer::axis_demo_rotation() const {
@@ -333,6 +330,7 @@ const CameraSummary* Viewer::active_file_camera() const {
 
 void Viewer::advance(double t_s) {
   now_s_ = std::max(now_s_, t_s);
+  perform_due_keys(t_s);
   if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
   if (std::optional<InteractionMesh> prepared = lod_builder_.poll()) apply_levels(std::move(*prepared));
   if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > status_lifetime_s) set_status("");

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "ui/gimbal_panel.h"
+#include "ui/interpolation_player.h"
 #include "ui/panel_settings_ini.h"
 #include "ui/panels.h"
 #include "ui/plot.h"
@@ -88,6 +89,66 @@ TEST_F(PanelsFrame, IdlePanelsChangeNothing) {
     EXPECT_FALSE(out.undo || out.redo || out.reset || out.snap || out.reload);
     EXPECT_FALSE(out.animating);
   }
+}
+
+// A message that comes or goes (a refusal, a status notice, the gimbal-lock warning, the -q note) moves no
+// widget: with every panel open, each is exactly as tall with its messages as without.
+TEST_F(PanelsFrame, AMessageComingOrGoingMovesNoWidget) {
+  ImGui::GetIO().DisplaySize = ImVec2(1280.0f, 8000.0f);  // room for every panel at its own height
+  state_.interpolation.method = InterpolationMethod::bezier;
+  const auto heights = [&] {
+    for (int i = 0; i < 4; ++i) {
+      frame();
+      if (i == 0) open_all();
+    }
+    return state_.panel_layout.wanted_h;
+  };
+  const auto quiet = heights();
+  const std::string long_reason(400, 'x');
+  state_.orientation.error[0] = "a quaternion needs four numbers " + long_reason;
+  state_.axis.error = "the direction is zero " + long_reason;
+  state_.drift.error = "steps must be 1 to 10000000 " + long_reason;
+  state_.interpolation.control_error = "not a rotation " + long_reason;
+  context_.model.status = "could not open x.glb: " + long_reason;
+  state_.gimbal.angles_deg = {10.0, 89.5, 20.0};  // the middle gimbal at lock
+  const auto with_messages = heights();
+  state_.orientation.error[0].clear();
+  state_.axis.error.clear();
+  state_.drift.error.clear();
+  state_.interpolation.control_error.clear();
+  context_.model.status.clear();
+  const auto quiet_again = heights();
+  for (std::size_t i = 0; i < std::size(kPanelTitles); ++i) {
+    ASSERT_GT(quiet[i], 0.0f) << kPanelTitles[i] << " was not drawn open";
+    EXPECT_EQ(with_messages[i], quiet[i]) << kPanelTitles[i];
+    EXPECT_EQ(quiet_again[i], quiet[i]) << kPanelTitles[i];
+  }
+}
+
+// Closing a panel ends the modes it started: the Interpolation panel's comparison (which hides the model)
+// and playback, the Arbitrary axis panel's turn and pick. Hiding every panel with Tab ends nothing.
+TEST_F(PanelsFrame, ClosingAPanelEndsItsModesButTabDoesNot) {
+  frame();
+  open_all();
+  frame();
+  state_.interpolation.compare = CompareMode::strips;
+  play(state_.interpolation.player);
+  AxisDemoSettings& demo = viewer_settings_.axis_demo;
+  demo.enabled = demo.animate = demo.pick_point = true;
+  EXPECT_TRUE(frame().hide_model) << "open, the comparison shows";
+  viewer_settings_.show_panels = false;  // Tab
+  EXPECT_TRUE(frame().hide_model);
+  EXPECT_TRUE(demo.enabled && demo.animate && demo.pick_point);
+  viewer_settings_.show_panels = true;
+  frame();
+  ImGui::SetWindowCollapsed("Interpolation", true);
+  ImGui::SetWindowCollapsed("Arbitrary axis", true);
+  PanelOutput out;
+  for (int i = 0; i < 3; ++i) out = frame();
+  EXPECT_FALSE(out.hide_model) << "the closed panel's comparison still hides the model";
+  EXPECT_EQ(state_.interpolation.compare, CompareMode::off);
+  EXPECT_FALSE(state_.interpolation.player.playing);
+  EXPECT_FALSE(demo.enabled || demo.animate || demo.pick_point);
 }
 
 TEST_F(PanelsFrame, EveryPanelDrawsOpenInEveryMode) {

@@ -13,6 +13,7 @@
 #include "math/quaternion.h"
 #include "mesh/shapes.h"
 #include "viewer/key_bindings.h"
+#include "viewer/typing_filter.h"
 
 namespace qv {
 namespace {
@@ -61,9 +62,12 @@ struct ViewerTest : ::testing::Test {
     s.spin = false;
     viewer.trackball().set_settings(s);
   }
+  // A letter key acts once TypingFilter::max_gap_s passed without another (typing_filter.h).
   bool handle(const InputEvent& e) {
     viewer.advance(e.time_s);
-    return viewer.handle(e);
+    const bool changed = viewer.handle(e);
+    if (e.type == T::key) viewer.advance(e.time_s + TypingFilter::max_gap_s);
+    return changed;
   }
   // A drag from the ball's centre by (dx, dy) window units over 0.2 s, released where it last moved.
   void drag(float dx, float dy, int steps = 10) {
@@ -212,6 +216,20 @@ TEST_F(ViewerTest, ARefusedTypedValueChangesNothingAndSaysWhy) {
   EXPECT_EQ(viewer.status().rfind("orientation refused: ", 0), 0u) << viewer.status();
 }
 
+// R returns to the start view of everything that turns the model: the trackball and the arbitrary-axis turn.
+TEST_F(ViewerTest, ResetAlsoUndoesTheArbitraryAxisTurn) {
+  AxisDemoSettings& demo = viewer.settings().axis_demo;
+  demo.enabled = true;
+  demo.animate = true;
+  demo.angle_deg = 75.0f;
+  drag(60, 20);
+  handle(key("r", t));
+  EXPECT_EQ(q(), glm::quat(1, 0, 0, 0));
+  EXPECT_EQ(demo.angle_deg, 0.0f);
+  EXPECT_FALSE(demo.animate) << "an animated turn would carry on from the start view at once";
+  EXPECT_EQ(viewer.axis_demo_rotation(), glm::quat(1, 0, 0, 0));
+}
+
 TEST_F(ViewerTest, StatusMessagesExpireOrGoWhenTheirFactChanges) {
   viewer.set_status("rotation centre at (1, 2, 3)");
   handle(key("r", 0.1));
@@ -345,7 +363,7 @@ TEST(ViewerCameras, CStepsThroughTheFilesPlacedCamerasAndBack) {
     e.key = "c";
     e.time_s = t;
     viewer.handle(e);
-    viewer.advance(t);
+    viewer.advance(t + TypingFilter::max_gap_s);
   };
   press_c(1.0);
   EXPECT_EQ(viewer.camera_state().file_camera, 0);

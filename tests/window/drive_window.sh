@@ -7,7 +7,7 @@
 # --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png and any
 # further ARGS; drives it with xdotool as SCENARIO says, and quits it with Ctrl+Q. OUTDIR/exit_code holds
 # the viewer's exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario
-# checked from outside.
+# checked from outside. QUATVIEW_XVFB_SCREEN=WxH sets the screen (default 1600x1000) for larger windows.
 #   still        open, wait, quit
 #   drag         press at the centre, move by (DX, DY) in 10 steps, hold still, release
 #   drag_flee    the same, then move far away right after the release (must change nothing)
@@ -16,12 +16,18 @@
 #   screenshots  over the view: F9 (with --record: ends nothing), O, then F12, F12 and Shift+F12, O, 0.3 s apart
 #                (three new files; the overlay toggled off and on, recorded)
 #   output_folder  click at (DX, DY) (the Model panel's F12/F9 folder field), type OUTDIR/chosen, Enter, F12
+#   stray_typing over a panel (the left column at DX, DY) M, A, B 0.3 s apart; over the view M A B E P X as
+#                fast as xdotool types (OUTDIR/held.png shows the status line then), then M alone
+#   refuse_then_drag  click at (DX, DY) (a field of the Orientation panel), type 0, 0, 0, 0 and Enter
+#                (refused; OUTDIR/held.png), then drag by (100, 40) over the view (OUTDIR/rest.png 1 s later)
+#   snap         drag by (DX, DY), then S over the view (the snap animates to an axis-aligned orientation)
+#   click        OUTDIR/held.png, then click at (DX, DY) (e.g. a panel's title: it opens or closes), then wait
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
 #                1 s after the release (the window's pixels, taken with ImageMagick's import)
 set -euo pipefail
 if [ "${1:-}" != --inside-xvfb ]; then
-  exec xvfb-run -a -s "-screen 0 1600x1000x24" bash "$0" --inside-xvfb "$@"
+  exec xvfb-run -a -s "-screen 0 ${QUATVIEW_XVFB_SCREEN:-1600x1000}x24" bash "$0" --inside-xvfb "$@"
 fi
 shift
 quatview=$1 model=$2 out=$3 scenario=$4 dx=${5:-0} dy=${6:-0}
@@ -78,6 +84,15 @@ drag_path() {
   }' | xdotool -
 }
 
+# Click the text field at ($1, $2), replace its text by $3 and press Enter.
+type_into_field() {
+  xdotool mousemove --window "$wid" "$1" "$2" click 1
+  sleep 0.3
+  xdotool key --window "$wid" ctrl+a
+  xdotool type --window "$wid" "$3"
+  xdotool key --window "$wid" Return
+}
+
 screenshot() {
   import -window "$wid" "$1"
 }
@@ -100,11 +115,7 @@ case "$scenario" in
     if kill -0 "$pid" 2>/dev/null; then echo "alive after Esc" >> "$out/notes"; fi
     ;;
   type_euler)
-    xdotool mousemove --window "$wid" 135 719 click 1
-    sleep 0.3
-    xdotool key --window "$wid" ctrl+a
-    xdotool type --window "$wid" "10, 20, 30"
-    xdotool key --window "$wid" Return
+    type_into_field 135 719 "10, 20, 30"
     ;;
   screenshots)
     xdotool mousemove --window "$wid" 640 400
@@ -114,15 +125,47 @@ case "$scenario" in
     done
     ;;
   output_folder)
-    xdotool mousemove --window "$wid" "$dx" "$dy" click 1
-    sleep 0.3
-    xdotool key --window "$wid" ctrl+a
-    xdotool type --window "$wid" "$out/chosen"
-    xdotool key --window "$wid" Return
+    type_into_field "$dx" "$dy" "$out/chosen"
     sleep 0.3
     xdotool mousemove --window "$wid" 640 400
     sleep 0.2
     xdotool key --window "$wid" F12
+    ;;
+  stray_typing)
+    xdotool mousemove --window "$wid" "$dx" "$dy"
+    sleep 0.3
+    for key in m a b; do
+      xdotool key --window "$wid" "$key"
+      sleep 0.3
+    done
+    xdotool mousemove --window "$wid" 640 400
+    sleep 0.3
+    xdotool type --window "$wid" mabepx
+    sleep 0.5
+    screenshot "$out/held.png"
+    xdotool key --window "$wid" m
+    ;;
+  refuse_then_drag)
+    type_into_field "$dx" "$dy" "0, 0, 0, 0"
+    sleep 0.5
+    screenshot "$out/held.png"
+    # As a person does: the pointer comes to the view before the button goes down (the panels learn
+    # where it is in a frame).
+    xdotool mousemove --window "$wid" 640 400
+    sleep 0.3
+    dx=100 dy=40
+    drag
+    xdotool mouseup 1
+    ;;
+  click)
+    screenshot "$out/held.png"
+    xdotool mousemove --window "$wid" "$dx" "$dy" click 1
+    ;;
+  snap)
+    drag
+    xdotool mouseup 1
+    sleep 0.3
+    xdotool key --window "$wid" s
     ;;
   path)
     drag_path
@@ -133,7 +176,7 @@ case "$scenario" in
   *) echo "drive_window.sh: unknown scenario $scenario" >&2; kill "$pid"; exit 2 ;;
 esac
 sleep 1
-if [ "$scenario" = path ]; then screenshot "$out/rest.png"; fi
+case "$scenario" in path | refuse_then_drag) screenshot "$out/rest.png" ;; esac
 echo "title: $(xdotool getwindowname "$wid")" >> "$out/notes"
 # The settings go to the configuration folder, never to the folder the viewer runs in.
 if [ -e "$out/imgui.ini" ]; then echo "imgui.ini in the current folder" >> "$out/notes"; fi
