@@ -121,12 +121,13 @@ TEST(RenderTrace, OneSamplePerScriptLineWithTheSpinAfterTheRelease) {
   ASSERT_EQ(count_lines(trace), 10) << trace;
   const std::string release = trace.substr(0, trace.find("\"event\":\"frame\""));
   EXPECT_NE(release.find("{\"line\":6,\"t\":0.032,\"event\":\"release\""), std::string::npos) << trace;
-  // Spinning from the release until the front view (line 9) stops it; incremental throughout.
+  // Spinning from the release until the front view stops it: the key of line 9 acts 0.1 s after its line
+  // (a letter or digit waits that long to be told from typing), so line 9 still spins; incremental throughout.
   int spinning = 0;
   for (std::size_t at = trace.find("\"spinning\":true"); at != std::string::npos;
        at = trace.find("\"spinning\":true", at + 1))
     ++spinning;
-  EXPECT_EQ(spinning, 3) << trace;  // lines 6, 7 and 8
+  EXPECT_EQ(spinning, 4) << trace;  // lines 6, 7, 8 and 9
   // The default mode until the "set" line of line 2 makes it incremental.
   EXPECT_LT(trace.find("\"mode\":\"absolute\""), trace.find('\n')) << trace;
   EXPECT_EQ(trace.find("\"mode\":\"absolute\"", trace.find('\n')), std::string::npos) << trace;

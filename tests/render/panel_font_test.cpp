@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,8 @@ TEST(PanelFont, WithoutTheWideFontTheDefaultFontStillBuildsAndSaysWhy) {
   EXPECT_EQ(missing.font->FindGlyphNoFallback(0x2026), nullptr);
   // A FIFO in its place is refused at once, not waited on.
   const std::string fifo = test_output_dir() + "/panel_font.fifo";
+  std::error_code ec;
+  std::filesystem::create_directories(test_output_dir(), ec);  // a fresh build has none yet
   ::unlink(fifo.c_str());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   BuiltFont planted(fifo);

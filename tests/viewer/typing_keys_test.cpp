@@ -162,7 +162,7 @@ TEST(TypingKeysReplay, FramesBetweenTheEventsChangeNothing) {
   }
   // What the keys did, worked out by hand: M, A, B, F, 5 and the quick X, M acted; E P X O L did not.
   const TrackballSettings defaults;
-  EXPECT_EQ(without_frames.first.mode, defaults.mode) << "M twice";
+  EXPECT_EQ(without_frames.first.mode, DragMode::turntable) << "M twice: absolute, incremental, turntable";
   EXPECT_NE(without_frames.first.angle, defaults.angle);
   EXPECT_NE(without_frames.first.surface, defaults.surface);
   EXPECT_NE(without_frames.first.frame, defaults.frame);

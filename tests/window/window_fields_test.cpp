@@ -43,16 +43,16 @@ std::string differing_rows(const Image& a, const Image& b, int y0, int y1) {
 }
 
 TEST(WindowFields, ARefusalMovesNoWidgetAndTheRefusedFieldFollowsTheNextDrag) {
-  // At 1280x960 the quaternion field is at (135, 561) and the Copy SPEC / Identity row and the Quaternion algebra
-  // header at y 786-830.
-  const WindowRun run = run_window("fields_refuse_then_drag", "refuse_then_drag", 135, 561, "--size 1280x960");
+  // At 1280x960 the quaternion field is at (135, 605) and the Copy SPEC / Identity row and the Quaternion algebra
+  // header at y 830-874.
+  const WindowRun run = run_window("fields_refuse_then_drag", "refuse_then_drag", 135, 605, "--size 1280x960");
   ASSERT_EQ(run.held.height, 960);
   ASSERT_EQ(run.rest.height, 960);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_GT(refused_red_pixels(run.held), 2000) << "the refused field is not shown red";
   EXPECT_LT(refused_red_pixels(run.rest), 50) << "the refused field stayed red through the drag";
   EXPECT_GT(degrees_between(run.orientation, glm::dquat(1, 0, 0, 0)), 5.0) << "the drag did not turn the model";
-  EXPECT_EQ(differing_rows(run.held, run.rest, 786, 830), "")
+  EXPECT_EQ(differing_rows(run.held, run.rest, 830, 874), "")
       << "the buttons below the fields moved between the refusal and the drag";
 }
 
