@@ -64,7 +64,8 @@ std::optional<glm::vec3> parse_float_triple(std::string_view text) {
 
 std::optional<int> parse_int(std::string_view text, int lo, int hi) {
   std::optional<double> v = parse_number(text);
-  if (!v || *v != static_cast<double>(static_cast<long long>(*v)) || *v < lo || *v > hi) return std::nullopt;
+  // The range first: a value past long long's (1e45) may not even be converted to test it for a fraction.
+  if (!v || !(*v >= lo && *v <= hi) || *v != std::floor(*v)) return std::nullopt;
   return static_cast<int>(*v);
 }
 

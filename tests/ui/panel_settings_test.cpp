@@ -101,6 +101,8 @@ TEST(PanelSettings, BadLinesAreSkippedAndChangeNothing) {
                            "convention=XXY",
                            "method=9",
                            "method=1.5",
+                           "method=1.77778e+45",  // past long long: refused, not converted (UB)
+                           "narrow_tab=-1e300",
                            "from=nan,0,0,0",
                            "to=0,0,0,0",
                            "compare=-1",
