@@ -48,6 +48,7 @@ void GpuMesh::upload(const MeshData& mesh) {
   *this = GpuMesh();
   vertex_count_ = mesh.positions.size();
   triangle_count_ = mesh.indices.size() / 3;
+  bounds_ = mesh.bounds;
   if (vertex_count_ == 0 || (mesh.indices.empty() && mesh.line_indices.empty() && mesh.point_indices.empty())) return;
 
   vao_ = make_gl_vertex_array();
@@ -178,7 +179,8 @@ void GpuMesh::bind_attributes() const {
   }
 }
 
-void GpuMesh::add_level(const std::vector<std::uint32_t>& indices, const std::vector<Submesh>& submeshes) {
+void GpuMesh::add_level(const std::vector<std::uint32_t>& indices, const std::vector<Submesh>& submeshes,
+                        float error_of_radius) {
   // A mesh without submeshes has one; so may its level.
   const std::vector<Submesh> whole = {{0, static_cast<std::uint32_t>(indices.size()), -1}};
   const std::vector<Submesh>& runs = submeshes.empty() && triangle_materials_.size() == 1 ? whole : submeshes;
@@ -223,6 +225,7 @@ void GpuMesh::add_level(const std::vector<std::uint32_t>& indices, const std::ve
     level.submeshes.push_back(sub);
   }
   level.triangles = indices.size() / 3;
+  level_errors_.push_back(error_of_radius * bounds_.radius);
   levels_.push_back(std::move(level));
   check_gl_errors("after GpuMesh::add_level");
 }

@@ -43,8 +43,14 @@ class GpuMesh {
   // A simplified version of the triangles (mesh/mesh_lod.h): `indices` into the same vertices, one
   // submesh per MeshData triangle submesh, in order. It gets its own index buffer and vertex array over
   // the same vertex buffers; the lines and points stay as they are. Levels are numbered from 1.
-  void add_level(const std::vector<std::uint32_t>& indices, const std::vector<Submesh>& submeshes);
+  // `error_of_radius` is LodLevel::error: how far the level may lie from the full mesh, a fraction of the
+  // bounding radius.
+  void add_level(const std::vector<std::uint32_t>& indices, const std::vector<Submesh>& submeshes,
+                 float error_of_radius);
   int level_count() const { return static_cast<int>(levels_.size()); }
+  // The uploaded mesh's bounds (MeshData::bounds) and each level's error in its units, finest first.
+  const Bounds& bounds() const { return bounds_; }
+  const std::vector<float>& level_errors() const { return level_errors_; }
 
   bool empty() const { return submeshes_.empty(); }
   // Level 0 is the full mesh; a level past the last is the coarsest there is.
@@ -85,6 +91,8 @@ class GpuMesh {
   unsigned index_type_ = 0;
   std::size_t vertex_count_ = 0;
   std::size_t triangle_count_ = 0;
+  Bounds bounds_;
+  std::vector<float> level_errors_;  // mesh units
   bool has_points_ = false;
 };
 

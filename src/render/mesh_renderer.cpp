@@ -3,8 +3,10 @@
 #include <algorithm>
 
 #include <glad/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "mesh/still_level.h"
 #include "render/gl_errors.h"
 
 namespace qv {
@@ -144,6 +146,27 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params, int l
   glDisable(GL_CULL_FACE);
   glDisable(GL_PROGRAM_POINT_SIZE);
   check_gl_errors("after MeshRenderer::draw");
+}
+
+glm::mat4 placement_matrix(const MeshDrawParams& params) {
+  const glm::mat4 turn = glm::translate(glm::mat4(1.0f), params.pivot) * glm::mat4_cast(params.orientation) *
+                         glm::translate(glm::mat4(1.0f), -params.pivot);
+  const glm::mat4 demo = params.axis_as_matrix ? params.axis_matrix
+                                               : glm::translate(glm::mat4(1.0f), params.axis_pivot) *
+                                                     glm::mat4_cast(params.axis_rotation) *
+                                                     glm::translate(glm::mat4(1.0f), -params.axis_pivot);
+  return demo * turn;
+}
+
+int still_level(const GpuMesh& mesh, const MeshDrawParams& params, glm::ivec2 viewport_px) {
+  if (mesh.level_count() == 0) return 0;
+  StillLevelView view;
+  view.full_triangles = mesh.triangle_count();
+  view.bounds = mesh.bounds();
+  view.model_view = params.view * placement_matrix(params);
+  view.projection = params.projection;
+  view.viewport_px = viewport_px;
+  return choose_still_level(mesh.level_errors(), view);
 }
 
 }  // namespace qv

@@ -73,6 +73,13 @@ class MeshRenderer {
   mutable std::vector<std::pair<float, int>> blend_order_;  // reused: a frame allocates nothing
 };
 
+// Where mesh.vert puts the mesh, as one matrix: the orientation about the pivot, then the demo's turn.
+glm::mat4 placement_matrix(const MeshDrawParams& params);
+
+// The level a still frame draws (mesh/still_level.h): the coarsest whose error stays below half a pixel
+// in a viewport of `viewport_px` framebuffer pixels, 0 (the full mesh) when none does.
+int still_level(const GpuMesh& mesh, const MeshDrawParams& params, glm::ivec2 viewport_px);
+
 // glm::quat as the shader's vec4 (x, y, z, w).
 inline glm::vec4 quat_as_xyzw(const glm::quat& q) { return {q.x, q.y, q.z, q.w}; }
 

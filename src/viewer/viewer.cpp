@@ -87,7 +87,7 @@ void Viewer::apply_levels(InteractionMesh prepared) {
   gpu_mesh_.upload(*prepared.mesh);
   prepared.mesh.reset();  // the CPU copy goes as soon as it is uploaded
   const LodSet& levels = prepared.levels;
-  for (const LodLevel& level : levels.levels) gpu_mesh_.add_level(level.indices, level.submeshes);
+  for (const LodLevel& level : levels.levels) gpu_mesh_.add_level(level.indices, level.submeshes, level.error);
   level_triangles_.clear();
   for (int i = 1; i <= gpu_mesh_.level_count(); ++i) level_triangles_.push_back(gpu_mesh_.triangle_count(i));
   levels_note_ = levels.note;
@@ -541,7 +541,9 @@ void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const M
   }
   set_draw_region(view_px);
   const glm::mat4 view_projection = params.projection * params.view;
-  if (!hide_model_) mesh_renderer_.draw(gpu_mesh_, params, quality.lod_level);
+  // A still frame draws the coarsest level whose error stays under half a pixel: the same picture, for less.
+  const int level = quality.interactive ? quality.lod_level : still_level(gpu_mesh_, params, {view_px.w, view_px.h});
+  if (!hide_model_) mesh_renderer_.draw(gpu_mesh_, params, level);
   if (pick_pending_) {
     resolve_pick(view_px, window_size_, layer_size, view_projection);
     dirty_ = true;  // the next frame draws the still picture again, multisampled if it was

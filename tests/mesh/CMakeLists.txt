@@ -1,6 +1,6 @@
-# Tests of src/mesh (procedural shapes, bounds, interaction levels of detail, drawing order), and of the
+# Tests of src/mesh (procedural shapes, bounds, interaction levels of detail, the still frame's level, drawing order), and of the
 # .glb writer that stores them (src/gltf/write_glb.h) including the committed default model in assets/.
-add_executable(mesh_tests shapes_test.cpp mesh_bounds_test.cpp mesh_lod_test.cpp mesh_optimize_test.cpp
+add_executable(mesh_tests shapes_test.cpp mesh_bounds_test.cpp mesh_lod_test.cpp mesh_optimize_test.cpp still_level_test.cpp
                mesh_properties.cpp)
 target_link_libraries(mesh_tests PRIVATE mesh GTest::gtest_main)
 gtest_discover_tests(mesh_tests PROPERTIES LABELS mesh)
