@@ -78,7 +78,8 @@ int choose_still_level(const std::vector<float>& level_errors, const StillLevelV
   if (!(static_cast<float>(in.full_triangles) > covered_pixels(in))) return 0;
   for (std::size_t i = level_errors.size(); i > 0; --i) {
     const float error = level_errors[i - 1];
-    if (error >= 0.0f && std::isfinite(error) && error * px_per_unit < kMaxStillLevelErrorPx) return static_cast<int>(i);
+    if (error >= 0.0f && std::isfinite(error) && error * px_per_unit < kMaxStillLevelErrorPx)
+      return static_cast<int>(i);
   }
   return 0;
 }

@@ -26,7 +26,7 @@ inline constexpr float kMaxStillLevelErrorPx = 0.5f;
 // Where the mesh is drawn, and how large.
 struct StillLevelView {
   std::size_t full_triangles = 0;  // the full mesh's
-  Bounds bounds;                    // the mesh's bounding sphere, in its own units
+  Bounds bounds;                   // the mesh's bounding sphere, in its own units
   glm::mat4 model_view{1.0f};
   glm::mat4 projection{1.0f};
   glm::ivec2 viewport_px{0, 0};

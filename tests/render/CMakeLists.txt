@@ -8,7 +8,7 @@ add_executable(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/shader_rotation_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/gl_object_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/line_renderer_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/layout_report_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tangent_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/frame_layers_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame_parts_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/input_wait_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/input_wait_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/still_level_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/panel_font_test.cpp)
 target_link_libraries(render_tests PRIVATE hosts scripts test_support gl_test_main glad)
 target_compile_definitions(render_tests PRIVATE

@@ -3,7 +3,8 @@
 //   - a frame that repaints only what changed (Viewer::set_framebuffer_kept) ends in the same picture as
 //     one that repaints everything, after drags and panel changes;
 //   - the panels through their cached layer look like the panels drawn straight;
-//   - the mesh reordered for drawing draws the same still picture; an interactive frame draws the coarsest
+//   - the mesh reordered for drawing (at the still frame's level) draws the same still picture; an interactive frame
+//   draws the coarsest
 //     level at 0.35 of the resolution and still resembles the still one;
 //   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased;
 //   - after interactive frames without multisampling the still frame comes in two: the full mesh at full
@@ -18,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "hosts/imgui_layer.h"
+#include "image/image_compare.h"
 #include "mesh/shapes.h"
 #include "platform/osmesa_context.h"
 #include "render/frame_target.h"
@@ -155,6 +157,9 @@ TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtAThirdOfTheResoluti
   viewer_.set_model(make_uv_sphere(400000), "sphere", {}, {});
   viewer_.settings().show_panels = false;
   viewer_.settings().shading = Shading::flat;
+  // The ball's rim line lies on the sphere's silhouette, where the depth test decides pixel by pixel
+  // whether it shows: a level within half a pixel of the surface moves a few of them.
+  viewer_.settings().show_overlay = false;
   viewer_.trackball().set_orientation(glm::angleAxis(0.7f, glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f))));
   frame(0.0, false);  // the mesh as loaded
   const std::vector<std::uint8_t> as_loaded = pixels();
@@ -163,7 +168,10 @@ TEST_F(FrameLayers, AnInteractiveFrameDrawsTheCoarsestLevelAtAThirdOfTheResoluti
   EXPECT_LE(viewer_.level_triangles().back(), 18750u);
   frame(0.05, false);
   const std::vector<std::uint8_t> still = pixels();
-  EXPECT_EQ(compare(as_loaded, still).pixels, 0) << "the reordered mesh draws another picture";
+  // The reordered mesh, drawn at the level a still frame may take (mesh/still_level.h): the same picture
+  // within the golden tolerance.
+  const CompareResult same = compare_images(Image{kSize.x, kSize.y, still}, Image{kSize.x, kSize.y, as_loaded});
+  EXPECT_TRUE(same.pass) << same.summary;
   const FrameQuality coarsest = viewer_.interactive_quality().coarsest();
   EXPECT_EQ(coarsest.lod_level, 3);
   EXPECT_EQ(coarsest.samples, 0);
