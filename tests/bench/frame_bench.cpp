@@ -150,9 +150,11 @@ void report(benchmark::State& state, long allocations) {
 
 class FrameScene {
  public:
-  // quality: what the viewer draws (a still frame by default; interactive frames build the levels first).
+  // quality: what the viewer draws (a still frame by default). With a quality the levels are built first,
+  // as the window builds them (interactive frames draw them, a still frame the one under half a pixel),
+  // unless `levels` is false.
   explicit FrameScene(std::size_t triangles, bool panels, std::optional<qv::FrameQuality> quality = std::nullopt,
-                      int still_samples = 0)
+                      int still_samples = 0, bool levels = true)
       : mesh_(sphere(triangles)) {
     for (const qv::Expected<void>& ready : {renderer_.init(), viewer_.init_gl()}) {
       if (!ready) {
@@ -162,7 +164,7 @@ class FrameScene {
     }
     gpu_.upload(mesh_);
     qv::MeshData copy = mesh_;
-    viewer_.set_builds_levels(quality && quality->interactive);
+    viewer_.set_builds_levels(quality && levels);
     viewer_.set_model(std::move(copy), "sphere.glb");
     viewer_.set_still_samples(still_samples);
     if (quality) {
@@ -288,8 +290,8 @@ void BM_ViewerFrame(benchmark::State& state) { frames(state, false); }
 // The window's frames with the interactive path: the coarsest interactive frame (simplified mesh, no
 // multisampling, half resolution) and the multisampled still frame, panels shown, each stage finished
 // before the next is timed.
-void staged(benchmark::State& state, std::optional<qv::FrameQuality> quality, int still_samples) {
-  FrameScene scene(static_cast<std::size_t>(state.range(0)), true, quality, still_samples);
+void staged(benchmark::State& state, std::optional<qv::FrameQuality> quality, int still_samples, bool levels = true) {
+  FrameScene scene(static_cast<std::size_t>(state.range(0)), true, quality, still_samples, levels);
   if (!scene.ready()) return state.SkipWithError(scene.error().c_str());
   FrameScene::Stages stages;
   const long long draws_before = scene.scene_draws();
@@ -309,6 +311,10 @@ void BM_CoarsestInteractiveFrame(benchmark::State& state) {
   staged(state, interactive, 4);
 }
 void BM_StillFrameMsaa4(benchmark::State& state) { staged(state, qv::FrameQuality{0, 4, 1.0f, false}, 4); }
+// The same still frame from the full mesh, as before still frames took a level (mesh/still_level.h).
+void BM_StillFrameMsaa4FullMesh(benchmark::State& state) {
+  staged(state, qv::FrameQuality{0, 4, 1.0f, false}, 4, false);
+}
 // The same frame without multisampling: what a first, not yet antialiased, full-resolution picture costs.
 void BM_StillFrameNoMsaa(benchmark::State& state) { staged(state, qv::FrameQuality{0, 0, 1.0f, false}, 4); }
 void BM_InteractiveFrame(benchmark::State& state) { frames(state, true); }
@@ -351,6 +357,7 @@ int main(int argc, char** argv) {
                       benchmark::RegisterBenchmark("BM_InteractiveVsBare", BM_InteractiveVsBare),
                       benchmark::RegisterBenchmark("BM_CoarsestInteractiveFrame", BM_CoarsestInteractiveFrame),
                       benchmark::RegisterBenchmark("BM_StillFrameMsaa4", BM_StillFrameMsaa4),
+                      benchmark::RegisterBenchmark("BM_StillFrameMsaa4FullMesh", BM_StillFrameMsaa4FullMesh),
                       benchmark::RegisterBenchmark("BM_StillFrameNoMsaa", BM_StillFrameNoMsaa)}) {
     bench->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
   }
