@@ -124,6 +124,10 @@ for host, env in hosts:
             f"{ratio:.2f}", "≤ 1.15", "yes" if ratio <= 1.15 else "NO")
     fps = frame("BM_InteractiveFrame", 100000)["fps"]
     add(f"fps 100k + panels, {host}", f"{fps:.0f} fps", "—", "—", "≥ 60", "yes" if fps >= 60 else "NO")
+    # The still frame as the window draws it (the coarsest level under half a pixel) against the full mesh.
+    still, full = (frame(kind, 1000000)["real_time"] for kind in ("BM_StillFrameMsaa4", "BM_StillFrameMsaa4FullMesh"))
+    add(f"still frame 1M, 4× MSAA, {host}", f"{still:.0f} ms, level < ½ px", f"full mesh {full:.0f} ms",
+        f"{still / full:.2f}", "—", "—")
     for kind in ("BM_ViewerFrame", "BM_InteractiveFrame"):
         for n in (10000, 100000, 1000000):
             worst_allocs = max(worst_allocs, frame(kind, n)["allocs_per_frame"])

@@ -82,9 +82,9 @@ LodSet* StillLevelPictures::levels_ = nullptr;
 TEST_F(StillLevelPictures, EachChosenLevelDrawsTheFullMeshsPictureWithinTheGoldenTolerance) {
   ASSERT_EQ(levels_->levels.size(), 3u) << levels_->note;
   // Both shadings over the sweep (flat: the teaching shading).
-  const std::vector<Case> cases = {{{256, 256}, 1.0f, true},    {{256, 256}, 3.0f, false},  {{480, 360}, 1.0f, false},
-                                   {{640, 360}, 0.5f, true},    {{640, 360}, 1.0f, true},   {{640, 360}, 2.0f, false},
-                                   {{1024, 1024}, 1.0f, true},  {{1024, 1024}, 2.0f, false}, {{1920, 1080}, 1.0f, true},
+  const std::vector<Case> cases = {{{256, 256}, 1.0f, true},   {{256, 256}, 3.0f, false},   {{480, 360}, 1.0f, false},
+                                   {{640, 360}, 0.5f, true},   {{640, 360}, 1.0f, true},    {{640, 360}, 2.0f, false},
+                                   {{1024, 1024}, 1.0f, true}, {{1024, 1024}, 2.0f, false}, {{1920, 1080}, 1.0f, true},
                                    {{1920, 1080}, 4.0f, false}};
   bool chose_a_level = false, chose_the_full_mesh = false;
   for (const Case& c : cases) {
