@@ -3,7 +3,8 @@
 // larger or scaled up, finer levels are; nothing when the camera is inside the sphere, the triangles are
 // larger than pixels, or an error is negative or NaN; and, against an independent measurement (points of
 // the sphere and points moved by the chosen level's error, projected the way OpenGL does), the chosen
-// level never moves a point on screen by half a pixel, over random placements, sizes and zooms.
+// level never moves a point on screen by half a pixel, over random placements towards the edges of the
+// view, sizes and zooms (without the bound's slant factor for off-axis points that sweep fails).
 #include "mesh/still_level.h"
 
 #include <cmath>
@@ -104,7 +105,9 @@ TEST(StillLevel, TheChosenLevelsErrorNeverMovesAProjectedPointByHalfAPixel) {
       if (glm::length(d) > 0.1f && glm::length(d) <= 1.0f) return glm::normalize(d);
     }
   };
-  const std::vector<float> errors = {1e-4f, 3e-4f, 1e-3f, 3e-3f, 1e-2f, 3e-2f};
+  // Errors 5 % apart, so the chosen one is within 5 % of the limit.
+  std::vector<float> errors;
+  for (float e = 1e-4f; e < 0.2f; e *= 1.05f) errors.push_back(e);
   int chosen_any = 0;
   for (int trial = 0; trial < 200; ++trial) {
     StillLevelView view;
@@ -116,7 +119,9 @@ TEST(StillLevel, TheChosenLevelsErrorNeverMovesAProjectedPointByHalfAPixel) {
     const float aspect = float(view.viewport_px.x) / float(view.viewport_px.y);
     const float distance = view.bounds.radius * (1.2f + 10.0f * (unit(random) + 1.0f));
     const glm::vec3 eye = view.bounds.center + distance * direction();
-    const glm::vec3 look = glm::normalize(view.bounds.center - eye + 0.2f * view.bounds.radius * direction());
+    // Looking past the sphere, up to 0.8 of the half field of view, so it lies towards an edge of the view.
+    const glm::vec3 aside = 0.8f * std::tan(0.5f * fov) * distance * direction() * (0.5f * (unit(random) + 1.0f));
+    const glm::vec3 look = glm::normalize(view.bounds.center + aside - eye);
     view.model_view = glm::lookAt(eye, eye + look, glm::vec3(0.0f, 1.0f, 0.0f));
     view.projection = glm::perspective(fov, aspect, 0.05f * distance, 10.0f * distance);
     const int level = choose_still_level(errors, view);
