@@ -143,13 +143,13 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   // One picture of the viewer as it is at t_s, at the picture's size (the script's window size is put
   // back afterwards, so a picture in the middle of a replay changes nothing the script does next).
   ImGuiLayer ui;
-  std::vector<InputEvent> panel_requests;  // none without input; ignored like a window that gets none
+  std::vector<ViewerCommand> panel_commands;  // none without input; ignored like a window that gets none
   const auto draw_picture = [&](double t_s) -> Expected<Image> {
     const glm::ivec2 script_window = viewer->window_size();
     for (int i = 0; i < frames; ++i) {  // the settled layout: see `frames`
       if (options.ui) {
         ui.begin_frame(size, glm::vec2(1.0f), 1.0f / 60.0f);
-        draw_viewer_panels(*viewer, 0.0f, t_s, panel_requests);
+        draw_viewer_panels(*viewer, 0.0f, panel_commands);
         ui.end_frame();
       }
       viewer->frame(t_s, size, size);

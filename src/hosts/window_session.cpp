@@ -41,9 +41,10 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
   // Built once: a steady frame allocates nothing.
   panel_hooks_.begin_frame = [this](float dt) { ui_.begin_frame(pass_window_size_, pass_scale_, dt); };
   panel_hooks_.discard_frame = [this] { ui_.discard_frame(); };
-  panel_hooks_.handle = [this](const InputEvent& e) {
-    recorder_.record(e, false);
-    viewer_.handle(e);
+  panel_hooks_.run = [this](const ViewerCommand& c) {
+    const double now = window_.time_s();
+    recorder_.record(c, now);
+    viewer_.run(c, now);
   };
   // The window draws interactive frames while something moves, multisampled still frames at rest, and
   // the simplified levels the interactive frames use are built once the model is shown.
@@ -53,8 +54,8 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
   viewer_.settings().interactive_frames = options_.interactive_frames;
   viewer_.panel_state().model.default_output_folder = default_pictures_folder(process_environment());
   if (!options_.record_path.empty())
-    recorder_.start(window_.window_size(), viewer_.trackball().settings(), viewer_.settings().ball_follows_model,
-                    window_.time_s());
+    recorder_.start(window_.window_size(), {viewer_.trackball().settings(), viewer_.settings().interactive_frames},
+                    viewer_.settings().ball_follows_model, window_.time_s());
 }
 
 double WindowSession::wait_timeout_s() const {
@@ -92,8 +93,6 @@ bool WindowSession::needs_frame() {
   const double now = window_.time_s();
   frame_start_s_ = now;
   viewer_.advance(now);  // status messages expire, a finished load arrives
-  recorder_.record_settings(viewer_.trackball().settings(), viewer_.settings().ball_follows_model, now);
-  recorder_.record_interactive_frames(viewer_.settings().interactive_frames, now);
   quitting_ = quitting_ || window_.should_close() || (options_.exit_after_s > 0.0 && now >= options_.exit_after_s);
   // The window system lost the picture (mapped, uncovered): draw it again.
   exposed_ = window_.take_refresh_request();
@@ -113,7 +112,7 @@ void WindowSession::run_panels() {
   pass_window_size_ = window_size;
   pass_scale_ = scale;
   // Always one ImGui pass, even with the panels hidden: ImGui keeps its input state current.
-  run_panel_pass(viewer_, dt, now, panel_hooks_, panel_requests_);
+  run_panel_pass(viewer_, dt, panel_hooks_, panel_commands_);
   ui_.end_frame();
   // The back buffer still holds the last frame (Mesa's software rasteriser under X, most drivers): the
   // frame repaints only what changed in the scene and the panels.
@@ -202,7 +201,8 @@ void WindowSession::toggle_recording(double now) {
     return;
   }
   if (!recorder_.recording()) {
-    recorder_.start(window_.window_size(), viewer_.trackball().settings(), viewer_.settings().ball_follows_model, now);
+    recorder_.start(window_.window_size(), {viewer_.trackball().settings(), viewer_.settings().interactive_frames},
+                    viewer_.settings().ball_follows_model, now);
     viewer_.set_status("recording events (F9 stops)");
     return;
   }

@@ -80,7 +80,7 @@ class WindowSession {
   Viewer& viewer_;
   ScriptRecorder recorder_;
   InputWaitClock input_waits_;
-  std::vector<InputEvent> panel_requests_;
+  std::vector<ViewerCommand> panel_commands_;
   PanelPassHooks panel_hooks_;
   glm::ivec2 pass_window_size_{0};
   glm::vec2 pass_scale_{1.0f};

@@ -11,7 +11,6 @@ const char* name_of(InputEvent::Type type) {
     case InputEvent::Type::key: return "key";
     case InputEvent::Type::drop: return "drop";
     case InputEvent::Type::resize: return "resize";
-    case InputEvent::Type::orient: return "orient";
   }
   return "move";
 }

@@ -1,5 +1,6 @@
 // input_event.h: what a host reports, and what an event script replays: one type, so the window and a
-// headless replay run the same code from the event on. Positions in window units (origin top-left,
+// headless replay run the same code from the event on. Raw input only: what the panels ask is a typed
+// command (viewer/viewer_command.h). Positions in window units (origin top-left,
 // y down), times in seconds on the host's monotonic clock. Keys are named (input/key_names.h), not GLFW
 // codes, so scripts and tests produce them without a window.
 #pragma once
@@ -29,7 +30,6 @@ struct InputEvent {
     key,      // a key went down (or repeated)
     drop,     // a file was dropped on the window: open it
     resize,   // the window is now width x height window units
-    orient,   // an orientation typed as a `quatview rotation` SPEC (the Orientation panel's Enter)
   };
   Type type = Type::move;
   double x = 0.0, y = 0.0;  // cursor, window units
@@ -37,8 +37,7 @@ struct InputEvent {
   MouseButton button = MouseButton::left;
   Modifiers mods;
   std::string key;            // key: a name from key_names() ("r", "escape", "f12", ...)
-  std::string text;           // drop: the file's path; orient: the SPEC
-  bool undo_step = true;      // orient: one undo step (Enter, "go to"); false for a slider's live value
+  std::string text;           // drop: the file's path
   int width = 0, height = 0;  // resize: window units
   double time_s = 0.0;        // host clock, seconds
 

@@ -1,10 +1,12 @@
-// event_script.h: quatview's event scripts, one JSON object per line (JSON Lines): the window's InputEvent
-// stream as recorded (F9, --record), plus four lines only a replay needs: "size" (the window's size at
-// the start), "view" (the 3D viewport the panels left and the camera's tilt, whenever they change), "set"
-// (trackball settings changed in a panel) and "frame" (advance time). Written by the
-// recorder and read by `quatview render MODEL --script FILE.jsonl`. Format: docs/event-script.md.
+// event_script.h: quatview's event scripts, one JSON object per line (JSON Lines): what the window's viewer
+// acted on, as recorded (F9, --record): raw input (InputEvent: "press", "move", "key", ...), the panels'
+// typed commands (viewer/viewer_command.h: "orient", "camera", "open", "action", "set"), plus lines only
+// a replay needs: "size" (the window's size at the start), "view" (the 3D viewport the panels left and
+// the camera's tilt, whenever they change) and "frame" (advance time). Written by the recorder and read
+// by `quatview render MODEL --script FILE.jsonl`. Format: docs/event-script.md.
 // Positions are in window units (origin top-left, y down), times in seconds from the script's start and
-// never decreasing; settings use the names of trackball/trackball_settings.h (degrees and seconds).
+// never decreasing; settings use the names of the settings table (trackball/settings_fields.h: degrees
+// and seconds).
 // User data: every problem is a returned sentence naming the line, never an assert.
 #pragma once
 
@@ -21,53 +23,19 @@
 
 #include "error/error.h"
 #include "input/input_event.h"
-#include "trackball/trackball_settings.h"
+#include "scripts/line_parser.h"
+#include "trackball/settings_fields.h"
+#include "viewer/viewer_command.h"
 
 namespace qv {
 
-// One bit per field a "set" line may name.
-enum SettingField : unsigned {
-  setting_variant = 1u << 0,
-  setting_angle = 1u << 1,
-  setting_surface = 1u << 2,
-  setting_ball = 1u << 3,
-  setting_radius_fraction = 1u << 4,
-  setting_gain = 1u << 5,
-  setting_spin = 1u << 6,
-  setting_half_life_s = 1u << 7,
-  setting_max_spin_deg_s = 1u << 8,
-  setting_snap_deg = 1u << 9,
-  setting_frame = 1u << 10,
-  setting_snap_duration_s = 1u << 11,
-  setting_skip_back_transform = 1u << 12,
-  // The turntable's and the flick's
-  setting_up_axis = 1u << 13,
-  setting_clamp_elevation = 1u << 14,
-  setting_flick_min_deg_s = 1u << 15,
-  setting_all = (1u << 16) - 1,  // the trackball's settings
-  // The viewer's, not the trackball's: lighter frames while moving (viewer/frame_quality.h). Only the
-  // window draws interactive frames; a headless replay keeps the value and draws its still picture.
-  setting_interactive_frames = 1u << 16,
-};
-
-// A "set" line changes only the fields it names; the others keep their earlier values.
-struct SettingsChange {
-  TrackballSettings values;  // meaningful only for the fields in `fields`
-  unsigned fields = 0;
-  bool interactive_frames = true;  // with setting_interactive_frames
-};
-void apply(const SettingsChange& change, TrackballSettings& settings);
-inline SettingsChange change_all(const TrackballSettings& s) { return {s, setting_all}; }
-// The fields in which `after` differs from `before`.
-SettingsChange change_between(const TrackballSettings& before, const TrackballSettings& after);
-
 struct ScriptEvent {
   enum class Kind {
-    input,  // an InputEvent, handled by Viewer::handle as the window handles it
-    size,   // the window's size (window units) at this point
-    view,   // the 3D viewport (window units) and the camera's tilt
-    set,    // trackball settings changed
-    frame,  // nothing happens; time advances to t
+    input,    // an InputEvent, handled by Viewer::handle as the window handles it
+    command,  // a ViewerCommand, run by Viewer::run as the window runs it
+    size,     // the window's size (window units) at this point
+    view,     // the 3D viewport (window units) and the camera's tilt
+    frame,    // nothing happens; time advances to t
   };
   Kind kind = Kind::frame;
   double t_s = 0.0;
@@ -75,21 +43,18 @@ struct ScriptEvent {
   glm::ivec2 size{0};                      // size
   glm::vec4 viewport{0.0f};                // view: x, y, width, height (window units, origin top-left)
   glm::quat tilt{1.0f, 0.0f, 0.0f, 0.0f};  // view: unit
-  SettingsChange settings;                 // set
+  ViewerCommand command;                   // command
   int line = 0;                            // 1-based line in the source text (0 when built in code)
 };
 
-// The line's "event" name: "size", "view", "set", "frame" or the input event's ("press", "move", ...).
+// The line's "event" name: "size", "view", "frame", the command's ("set", "orient", ...) or the input
+// event's ("press", "move", ...).
 const char* event_name(const ScriptEvent& event);
 
 struct EventScript {
   std::vector<ScriptEvent> events;
   double end_time_s() const { return events.empty() ? 0.0 : events.back().t_s; }
 };
-
-// The largest window a script may describe, per side; it must also pass check_render_size (render_size.h:
-// at most 2^26 pixels), so a 52-byte script cannot ask for a 16384 x 16384 render.
-constexpr int max_script_window_side = 16384;
 
 // Parses JSON Lines text (blank lines allowed). Checks event names, field names and types, key and
 // modifier names, value ranges, that t never decreases, that presses and releases of each button pair
@@ -112,10 +77,9 @@ Expected<EventScript> read_event_script_file(const std::string& path);
 std::string format_script_event(const ScriptEvent& event);
 // All events, one per line, each ending in '\n'. parse_event_script gives the events back.
 std::string format_event_script(const EventScript& script);
-// Every setting as one JSON object with a "set" line's keys and numbers ({"variant":"absolute",...}).
-std::string format_settings_object(const TrackballSettings& settings);
-
 // An input event as a script line's event (time_s becomes t_s).
 ScriptEvent script_event(const InputEvent& input);
+// A command run at t_s as a script line's event.
+ScriptEvent script_event(const ViewerCommand& command, double t_s);
 
 }  // namespace qv

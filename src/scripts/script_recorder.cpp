@@ -10,18 +10,11 @@ namespace {
 // Keys whose action belongs to the host, not to what the viewer shows: a replay has no use for them.
 bool is_host_key(const InputEvent& e) {
   const KeyBinding* b = find_binding(e.key, e.mods);
-  if (!b) return false;
-  switch (b->action) {
-    case ViewerAction::toggle_recording:
-    case ViewerAction::screenshot:
-    case ViewerAction::screenshot_no_panels:
-    case ViewerAction::quit: return true;
-    default: return false;
-  }
+  return b && is_host_action(b->action);
 }
 
 SettingsChange without_radius(SettingsChange change) {
-  change.fields &= ~static_cast<unsigned>(setting_radius_fraction);
+  change.fields &= ~setting_bit("radius_fraction");
   return change;
 }
 
@@ -33,8 +26,7 @@ double ScriptRecorder::since_start(double t_s) const {
   return script_.events.empty() ? t : std::max(t, script_.events.back().t_s);
 }
 
-void ScriptRecorder::start(glm::ivec2 window_size, const TrackballSettings& settings, bool ball_follows_model,
-                           double t_s) {
+void ScriptRecorder::start(glm::ivec2 window_size, const SettingValues& settings, bool ball_follows_model, double t_s) {
   recording_ = true;
   std::fill(std::begin(buttons_down_), std::end(buttons_down_), false);
   start_s_ = t_s;
@@ -43,12 +35,8 @@ void ScriptRecorder::start(glm::ivec2 window_size, const TrackballSettings& sett
   size.kind = ScriptEvent::Kind::size;
   size.size = glm::max(window_size, glm::ivec2(1));
   script_.events.push_back(size);
-  ScriptEvent set;
-  set.kind = ScriptEvent::Kind::set;
-  set.settings = ball_follows_model ? without_radius(change_all(settings)) : change_all(settings);
-  script_.events.push_back(set);
-  last_settings_ = settings;
-  last_interactive_frames_ = true;  // a replay starts with the default
+  const SettingsChange all = change_all(settings);
+  script_.events.push_back(script_event(ChangeSettings{ball_follows_model ? without_radius(all) : all}, 0.0));
   has_view_ = false;
 }
 
@@ -65,28 +53,10 @@ void ScriptRecorder::record_view(glm::vec4 viewport, const glm::quat& tilt, doub
   script_.events.push_back(view);
 }
 
-void ScriptRecorder::record_settings(const TrackballSettings& settings, bool ball_follows_model, double t_s) {
+void ScriptRecorder::record(const ViewerCommand& command, double t_s) {
   if (!recording_) return;
-  SettingsChange change = change_between(last_settings_, settings);
-  last_settings_ = settings;
-  if (ball_follows_model) change = without_radius(change);
-  if (change.fields == 0) return;
-  ScriptEvent set;
-  set.kind = ScriptEvent::Kind::set;
-  set.t_s = since_start(t_s);
-  set.settings = change;
-  script_.events.push_back(set);
-}
-
-void ScriptRecorder::record_interactive_frames(bool on, double t_s) {
-  if (!recording_ || on == last_interactive_frames_) return;
-  last_interactive_frames_ = on;
-  ScriptEvent set;
-  set.kind = ScriptEvent::Kind::set;
-  set.t_s = since_start(t_s);
-  set.settings.fields = setting_interactive_frames;
-  set.settings.interactive_frames = on;
-  script_.events.push_back(set);
+  if (const auto* run = std::get_if<RunAction>(&command); run && is_host_action(run->action)) return;
+  script_.events.push_back(script_event(command, since_start(t_s)));
 }
 
 void ScriptRecorder::record(const InputEvent& e, bool ui_captured) {
@@ -110,8 +80,7 @@ void ScriptRecorder::record(const InputEvent& e, bool ui_captured) {
       if (ui_captured || (e.type == T::key && is_host_key(e))) return;
       break;
     case T::drop:
-    case T::resize:
-    case T::orient: break;
+    case T::resize: break;
   }
   ScriptEvent out = script_event(e);
   out.t_s = out.input.time_s = since_start(e.time_s);

@@ -5,17 +5,6 @@
 
 namespace qv {
 
-void apply_settings_line(const SettingsChange& change, Viewer& viewer) {
-  if (change.fields & setting_interactive_frames) viewer.settings().interactive_frames = change.interactive_frames;
-  if (!(change.fields & setting_all)) return;
-  TrackballSettings s = viewer.trackball().settings();
-  apply(change, s);
-  // The parser checked the values; a script built in code with bad ones is ignored, not asserted.
-  if (!validate(s)) return;
-  if (change.fields & setting_radius_fraction) viewer.settings().ball_follows_model = false;
-  viewer.trackball().set_settings(s);
-}
-
 namespace {
 // Script times closer than this are the same instant: 3 * 0.1 s is 0.30000000000000004 s, and a picture
 // every 100 ms of a 0.3 s script still includes the one at 0.3 s, after the line at 0.3 s.
@@ -81,7 +70,7 @@ double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2
         viewer.set_viewport(ScreenRect{e.viewport.x, e.viewport.y, e.viewport.z, e.viewport.w});
         viewer.set_view_tilt(e.tilt);
         break;
-      case ScriptEvent::Kind::set: apply_settings_line(e.settings, viewer); break;
+      case ScriptEvent::Kind::command: viewer.run(e.command, t); break;
       case ScriptEvent::Kind::frame: break;  // the advance above is the frame
       case ScriptEvent::Kind::input: viewer.handle(e.input); break;
     }

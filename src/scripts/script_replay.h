@@ -1,8 +1,8 @@
 // script_replay.h: an event script played into a Viewer through Viewer::handle, the window's own entry:
 // before each line the viewer is advanced to the line's t (spin and snap run, the ball follows the
-// window), then the line's event is handled as the window handles it; a "size" line sets the window's
-// size, a "set" line the trackball settings. A double-click pick is drawn for at once (it reads the depth
-// buffer), into the bound framebuffer of framebuffer_size pixels. Time comes only from the script, so a
+// window), then the line's event is handled as the window handles it (Viewer::handle for input,
+// Viewer::run for a command); a "size" line sets the window's size. A double-click pick is drawn for at once (it reads
+// the depth buffer), into the bound framebuffer of framebuffer_size pixels. Time comes only from the script, so a
 // replay gives the same state on every machine.
 #pragma once
 
@@ -18,10 +18,6 @@
 #include "viewer/viewer.h"
 
 namespace qv {
-
-// Applies a "set" line: the named settings change. A named radius_fraction means a ball of that radius,
-// so the ball stops following the model's silhouette (as unticking it in the Trackball panel does).
-void apply_settings_line(const SettingsChange& change, Viewer& viewer);
 
 // What a caller may watch during a replay without taking part in it (a trajectory trace, a picture
 // sequence). Both see the viewer between the window's own steps; neither changes what the script does

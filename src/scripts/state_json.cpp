@@ -4,7 +4,7 @@
 
 #include "fileio/atomic_file.h"
 #include "report/rotation_report.h"
-#include "scripts/event_script.h"
+#include "scripts/settings_lines.h"
 
 namespace qv {
 namespace {

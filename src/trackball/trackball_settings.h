@@ -1,6 +1,7 @@
 // trackball_settings.h: every option of the virtual trackball, with defaults that mean something, and the
-// names the event script, STATE.json and the UI use for the choices. Angles at this edge are in degrees
-// and times in seconds (names say so); the Trackball converts to radians inside.
+// names the event script, STATE.json and the UI use for the choices. Each field is also a row of the
+// settings table (settings_fields.h: its script name, range and description). Angles at this edge are in
+// degrees and times in seconds (names say so); the Trackball converts to radians inside.
 #pragma once
 
 #include <optional>
@@ -64,7 +65,7 @@ TrackballSettings lecture_trackball_settings();
 // Nothing when every field is usable, otherwise a bad_input error naming the first bad field and its range.
 Expected<void> validate(const TrackballSettings& settings);
 
-// Names as written in event scripts and STATE.json.
+// Names as written in event scripts and STATE.json (the settings table, settings_fields.h, reads them).
 const char* name_of(DragMode mode);              // "absolute", "incremental", "turntable"
 const char* name_of(ArcAngle angle);             // "single", "doubled"
 const char* name_of(ProjectionSurface surface);  // "sphere", "bell", "arcball"
@@ -72,11 +73,6 @@ const char* name_of(BallShape ball);             // "circle", "ellipse"
 const char* name_of(RotationFrame frame);        // "world", "object"
 const char* name_of(UpAxis up);                  // "y", "z"
 std::optional<DragMode> parse_drag_mode(std::string_view name);
-std::optional<ArcAngle> parse_arc_angle(std::string_view name);
-std::optional<ProjectionSurface> parse_projection_surface(std::string_view name);
-std::optional<BallShape> parse_ball_shape(std::string_view name);
-std::optional<RotationFrame> parse_rotation_frame(std::string_view name);
-std::optional<UpAxis> parse_up_axis(std::string_view name);
 
 // The angle rule actually used: the arcball surface always uses Shoemake's doubled angle.
 inline ArcAngle effective_arc_angle(const TrackballSettings& s) {

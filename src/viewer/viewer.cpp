@@ -6,7 +6,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "math/rotation_spec.h"
 #include "mesh/shapes.h"
 #include "render/frame_target.h"
 #include "render/pixel_rects.h"
@@ -129,12 +128,9 @@ void Viewer::set_status(const std::string& text) {
 // --- Input ---
 
 bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_captured_keyboard) {
-  now_s_ = std::max(now_s_, e.time_s);
   const bool was_dirty = dirty_;
   dirty_ = false;
-  perform_due_keys(e.time_s);
-  // A spin or snap stands where it is at the event's own time, not at the last frame's.
-  if (trackball_.spinning() || trackball_.snapping()) dirty_ = trackball_.update(e.time_s);
+  catch_up(e.time_s);
   glm::vec2 px = e.position();
   using T = InputEvent::Type;
   if (!had_input_ && (e.type == T::press || e.type == T::key || e.type == T::scroll || e.type == T::drop)) {
@@ -192,21 +188,6 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
     case InputEvent::Type::key: handle_key(e, ui_captured_mouse, ui_captured_keyboard); break;
     case InputEvent::Type::drop: open_model(e.text); break;
     case InputEvent::Type::resize: set_window_size({e.width, e.height}); break;
-    case InputEvent::Type::orient: {
-      Expected<ParsedRotation> parsed = parse_rotation_spec(e.text);
-      if (!parsed) {
-        set_status("orientation refused: " + parsed.error().message);
-        break;
-      }
-      glm::quat q(parsed->rotation);
-      if (e.undo_step) {
-        trackball_.turn_to(q);
-      } else {
-        trackball_.set_orientation(q);
-      }
-      dirty_ = true;
-      break;
-    }
   }
   const bool changed = dirty_;
   // A change by the pointer or the wheel keeps the frames interactive for still_delay_s; a release ends

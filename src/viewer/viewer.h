@@ -34,6 +34,7 @@
 #include "viewer/lod_builder.h"
 #include "viewer/model_loader.h"
 #include "viewer/typing_filter.h"
+#include "viewer/viewer_command.h"
 
 namespace qv {
 
@@ -96,6 +97,9 @@ class Viewer {
   // Returns whether the event changed anything the picture shows.
   bool handle(const InputEvent& event, bool ui_captured_mouse = false, bool ui_captured_keyboard = false);
   void perform(ViewerAction action, double t_s);
+  // The other entry: a panel's request as a typed command (viewer_command.h), from the window and from a
+  // replayed script alike; it acts at once at t_s (viewer_commands.cpp).
+  void run(const ViewerCommand& command, double t_s);
   // No more input follows (a replayed script's end): the letter keys still held act now, at t_s.
   void end_of_input(double t_s);
   // The window's size in window units (the host reports it in frame(); a replay by resize events).
@@ -230,7 +234,8 @@ class Viewer {
   void draw_rings(const MeshDrawParams& base);
   void set_flash(const std::string& text);
   void handle_key(const InputEvent& key, bool pointer_over_panel, bool text_field_active);
-  void perform_due_keys(double t_s);                   // the held text keys whose time came (typing_filter.h)
+  void perform_due_keys(double t_s);  // the held text keys whose time came (typing_filter.h)
+  void catch_up(double t_s);          // before input or a command at t_s: due keys act, a spin or snap stands at t_s
   static const char* flash_name(ViewerAction action);  // what a toggle's message calls its setting
   void set_view(const glm::quat& orientation);
   void begin_pan(glm::vec2 px);

@@ -8,7 +8,6 @@
 #include <imgui.h>
 
 #include "math/quaternion.h"
-#include "math/rotation_spec.h"
 
 #include "ui/gimbal_panel.h"
 #include "ui/number_format.h"
@@ -234,53 +233,44 @@ void fill_panel_context(Viewer& viewer, float dt_s, PanelContext& c) {
   c.content_scale = viewer.settings().content_scale;
 }
 
-void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput& out, double now_s,
-                        std::vector<InputEvent>& requests) {
+}  // namespace
+
+void panel_commands(Viewer& viewer, const PanelContext& context, const PanelOutput& out, bool interactive_frames_before,
+                    std::vector<ViewerCommand>& commands) {
   Trackball& tb = viewer.trackball();
-  if (out.trackball_changed) tb.set_settings(context.trackball);
-  auto key = [&](const char* name, Modifiers mods = {}) {
-    InputEvent e;
-    e.type = InputEvent::Type::key;
-    e.key = name;
-    e.mods = mods;
-    e.time_s = now_s;
-    requests.push_back(e);
-  };
-  if (out.orientation && angle_between(*out.orientation, tb.orientation()) > 0.0f) {
-    InputEvent e;
-    e.type = InputEvent::Type::orient;
-    e.text = format_quat_spec(glm::dquat(*out.orientation));  // exact: a float quaternion in %.17g
-    e.undo_step = out.orientation_step;
-    e.time_s = now_s;
-    requests.push_back(e);
-  }
-  // The panel buttons are the keys of the same actions (key_bindings.cpp).
-  if (out.undo) key("z", Modifiers{false, true, false});
-  if (out.redo) key("y", Modifiers{false, true, false});
-  if (out.reset) key("r");
-  if (out.snap) key("s");
-  if (out.upright) key("t");
-  if (out.reload) key("f5");
+  ViewerSettings& settings = viewer.settings();
+  // The Model panel's checkbox edits the viewer's settings in place: put it back and ask for it.
+  const SettingValues now{tb.settings(), interactive_frames_before};
+  SettingValues asked{out.trackball_changed ? context.trackball : tb.settings(), settings.interactive_frames};
+  settings.interactive_frames = interactive_frames_before;
+  SettingsChange change = change_between(now, asked);
+  // While the ball follows the model the viewer sets its radius every frame; a panel's copy of it is stale.
+  if (settings.ball_follows_model) change.fields &= ~setting_bit("radius_fraction");
+  if (change.fields) commands.push_back(ChangeSettings{change});
+  if (out.orientation && angle_between(*out.orientation, tb.orientation()) > 0.0f)
+    commands.push_back(SetOrientation{*out.orientation, out.orientation_step});
+  using A = ViewerAction;
+  const std::pair<bool, A> actions[] = {{out.undo, A::undo},       {out.redo, A::redo},
+                                        {out.reset, A::reset},     {out.snap, A::snap_canonical},
+                                        {out.upright, A::upright}, {out.reload, A::reload}};
+  for (const auto& [asked_for, action] : actions)
+    if (asked_for) commands.push_back(RunAction{action});
   if (out.camera) {
-    // As the key C steps: the framing, then each placed camera; pressed as many times as it takes.
+    // The panel counts the placed cameras; the viewer names a camera by its index in the file.
     const std::vector<CameraSummary>& cameras = viewer.model_summary().cameras;
-    std::vector<int> order{-1};
-    for (std::size_t i = 0; i < cameras.size(); ++i)
-      if (cameras[i].placed) order.push_back(int(i));
-    const int target =
-        *out.camera < 0 || *out.camera + 1 >= int(order.size()) ? -1 : order[std::size_t(*out.camera + 1)];
-    const int from = int(std::find(order.begin(), order.end(), viewer.camera_state().file_camera) - order.begin());
-    const int to = int(std::find(order.begin(), order.end(), target) - order.begin());
-    const int n = int(order.size());
-    for (int step = 0; step < ((to - from) % n + n) % n; ++step) key("c");
+    int file_camera = -1;
+    for (int i = 0, placed = 0; i < int(cameras.size()) && *out.camera >= 0; ++i) {
+      if (!cameras[std::size_t(i)].placed) continue;
+      if (placed++ == *out.camera) file_camera = i;
+    }
+    if (file_camera != viewer.camera_state().file_camera) commands.push_back(SelectCamera{file_camera});
   }
-  if (out.open_path) {
-    InputEvent e;
-    e.type = InputEvent::Type::drop;
-    e.text = *out.open_path;
-    e.time_s = now_s;
-    requests.push_back(e);
-  }
+  if (out.open_path) commands.push_back(OpenFile{*out.open_path});
+}
+
+namespace {
+
+void apply_panel_output(Viewer& viewer, PanelOutput& out) {
   if (!out.status.empty()) viewer.set_status(out.status);
 
   // The lines are in the scene with the object turned (world_lines() is drawn without the orbit).
@@ -302,37 +292,38 @@ void apply_panel_output(Viewer& viewer, const PanelContext& context, PanelOutput
   viewer.set_view_tilt(panel_view_tilt(out));
   viewer.set_model_frame(out.model_frame);
   if (out.animating) viewer.request_animation_frame();
-  if (out.orientation || out.trackball_changed || scene_changed) viewer.mark_dirty();
+  if (scene_changed) viewer.mark_dirty();
 }
 
 }  // namespace
 
-void draw_viewer_panels(Viewer& viewer, float dt_s, double now_s, std::vector<InputEvent>& requests) {
+void draw_viewer_panels(Viewer& viewer, float dt_s, std::vector<ViewerCommand>& commands) {
   PanelContext& context = viewer.panel_context();
   fill_panel_context(viewer, dt_s, context);
   PanelOutput& out = viewer.panel_output();
   out.clear();
+  const bool interactive_frames = viewer.settings().interactive_frames;
   // The panels lay the window out whether or not they show (Tab keeps the status line and the scene).
   draw_panels(context, viewer.panel_state(), out);
   const ViewLayout& layout = viewer.panel_state().panel_layout.layout;
   viewer.set_viewport(layout.viewport);
   draw_scene_labels(viewer, out.labels, layout.viewport);
-  apply_panel_output(viewer, context, out, now_s, requests);
+  panel_commands(viewer, context, out, interactive_frames, commands);
+  apply_panel_output(viewer, out);
   if (layout.view_alone) return;  // too small a window: the view alone
   draw_status_line(viewer, layout.status);
   draw_view_messages(viewer, layout.viewport);
   if (viewer.settings().show_help) draw_help(viewer, layout.viewport);
 }
 
-void run_panel_pass(Viewer& viewer, float dt_s, double now_s, const PanelPassHooks& hooks,
-                    std::vector<InputEvent>& requests) {
+void run_panel_pass(Viewer& viewer, float dt_s, const PanelPassHooks& hooks, std::vector<ViewerCommand>& commands) {
   for (int pass = 0; pass < 2; ++pass) {
     const float dt = pass == 0 ? dt_s : 0.0f;
     hooks.begin_frame(dt);
-    requests.clear();
-    draw_viewer_panels(viewer, dt, now_s, requests);
-    if (requests.empty()) return;
-    for (const InputEvent& e : requests) hooks.handle(e);
+    commands.clear();
+    draw_viewer_panels(viewer, dt, commands);
+    if (commands.empty()) return;
+    for (const ViewerCommand& c : commands) hooks.run(c);
     if (pass == 0) hooks.discard_frame();
   }
 }

@@ -213,7 +213,7 @@ class FrameScene {
     viewer_.handle(pointer_event(qv::InputEvent::Type::move, drag_point(++drag_i_), t_s_));
     ui_.begin_frame(kSize, glm::vec2(1.0f), 1.0f / 60.0f);
     requests_.clear();
-    qv::draw_viewer_panels(viewer_, 1.0f / 60.0f, t_s_, requests_);
+    qv::draw_viewer_panels(viewer_, 1.0f / 60.0f, requests_);
     ui_.end_frame();
     viewer_.frame(t_s_, kSize, kSize);
     ui_.draw();
@@ -230,7 +230,7 @@ class FrameScene {
     viewer_.handle(pointer_event(qv::InputEvent::Type::move, drag_point(++drag_i_), t_s_));
     ui_.begin_frame(kSize, glm::vec2(1.0f), 1.0f / 60.0f);
     requests_.clear();
-    qv::draw_viewer_panels(viewer_, 1.0f / 60.0f, t_s_, requests_);
+    qv::draw_viewer_panels(viewer_, 1.0f / 60.0f, requests_);
     ui_.end_frame();
     auto t1 = std::chrono::steady_clock::now();
     viewer_.frame(t_s_, kSize, kSize);
@@ -250,7 +250,7 @@ class FrameScene {
 
  private:
   const qv::MeshData& mesh_;
-  std::vector<qv::InputEvent> requests_;
+  std::vector<qv::ViewerCommand> requests_;
   std::string error_;
   bool ready_ = false;
   qv::MeshRenderer renderer_;

@@ -74,7 +74,7 @@ class FrameLayers : public ::testing::Test {
     if (ui) {
       ui->begin_frame(kSize, glm::vec2(1.0f), 1.0f / 60.0f);
       requests_.clear();
-      draw_viewer_panels(viewer_, 1.0f / 60.0f, t, requests_);
+      draw_viewer_panels(viewer_, 1.0f / 60.0f, requests_);
       ui->end_frame();
       viewer_.set_framebuffer_kept(kept, ui->damage());
     } else {
@@ -86,7 +86,7 @@ class FrameLayers : public ::testing::Test {
   static constexpr glm::ivec2 kSize{480, 360};
   std::unique_ptr<OsmesaContext> context_;
   Viewer viewer_;
-  std::vector<InputEvent> requests_;
+  std::vector<ViewerCommand> requests_;
 };
 
 TEST_F(FrameLayers, AnUnchangedSceneIsShownAgainWithoutDrawingTheModel) {

@@ -1,10 +1,13 @@
 // Event scripts: the documented lines parse to the events they say, recording round-trips exactly, and
 // every kind of bad input is one sentence naming its line.
 #include "scripts/event_script.h"
+#include "scripts/settings_lines.h"
 
 #include "input/key_names.h"
 #include "viewer/key_bindings.h"
 
+#include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -40,6 +43,8 @@ std::string error_of(const std::string& text) {
 using Kind = ScriptEvent::Kind;
 using Type = InputEvent::Type;
 
+const SettingsChange& settings_of(const ScriptEvent& e) { return std::get<ChangeSettings>(e.command).change; }
+
 TEST(EventScript, TheDocumentedExampleParses) {
   const Expected<EventScript> r = parse_event_script(k_example);
   ASSERT_TRUE(r.has_value()) << r.error().message;
@@ -47,9 +52,10 @@ TEST(EventScript, TheDocumentedExampleParses) {
   ASSERT_EQ(ev.size(), 14u);
   EXPECT_EQ(ev[0].kind, Kind::size);
   EXPECT_EQ(ev[0].size, glm::ivec2(800, 600));
-  EXPECT_EQ(ev[1].kind, Kind::set);
-  TrackballSettings s;
-  apply(ev[1].settings, s);
+  EXPECT_EQ(ev[1].kind, Kind::command);
+  SettingValues values;
+  apply(settings_of(ev[1]), values);
+  const TrackballSettings& s = values.trackball;
   EXPECT_EQ(s.mode, DragMode::incremental);
   EXPECT_EQ(s.surface, ProjectionSurface::bell);
   EXPECT_EQ(s.snap_deg, 10.0f);
@@ -73,10 +79,15 @@ TEST(EventScript, TheDocumentedExampleParses) {
   EXPECT_EQ(ev[8].input.button, MouseButton::right);
   EXPECT_EQ(ev[9].input.type, Type::scroll);
   EXPECT_EQ(ev[9].input.scroll_y, -2.0);
-  EXPECT_EQ(ev[10].input.type, Type::orient);
-  EXPECT_EQ(ev[10].input.text, "euler:ZXY:10,20,30");
-  EXPECT_TRUE(ev[10].input.undo_step);
-  EXPECT_FALSE(ev[11].input.undo_step);
+  EXPECT_EQ(ev[10].kind, Kind::command);
+  const SetOrientation& typed = std::get<SetOrientation>(ev[10].command);
+  // euler:ZXY:10,20,30 is Rz(10°) Rx(20°) Ry(30°)
+  const glm::quat expected = glm::angleAxis(glm::radians(10.0f), glm::vec3(0, 0, 1)) *
+                             glm::angleAxis(glm::radians(20.0f), glm::vec3(1, 0, 0)) *
+                             glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 1, 0));
+  EXPECT_GT(std::fabs(glm::dot(typed.orientation, expected)), 1.0f - 1e-6f);
+  EXPECT_TRUE(typed.undo_step);
+  EXPECT_FALSE(std::get<SetOrientation>(ev[11].command).undo_step);
   EXPECT_EQ(ev[12].input.type, Type::drop);
   EXPECT_EQ(ev[12].input.text, "other.glb");
   EXPECT_EQ(ev[13].input.type, Type::resize);
@@ -88,10 +99,11 @@ TEST(EventScript, TheDocumentedExampleParses) {
 TEST(EventScript, ASetLineChangesOnlyTheFieldsItNames) {
   const Expected<EventScript> r = parse_event_script("{\"t\":0,\"event\":\"set\",\"gain\":2.5}");
   ASSERT_TRUE(r.has_value()) << r.error().message;
-  TrackballSettings s;
+  SettingValues values;
+  TrackballSettings& s = values.trackball;
   s.surface = ProjectionSurface::arcball;
   s.snap_deg = 7.0f;
-  apply(r->events[0].settings, s);
+  apply(settings_of(r->events[0]), values);
   EXPECT_EQ(s.gain, 2.5f);
   EXPECT_EQ(s.surface, ProjectionSurface::arcball);
   EXPECT_EQ(s.snap_deg, 7.0f);
@@ -100,28 +112,29 @@ TEST(EventScript, ASetLineChangesOnlyTheFieldsItNames) {
 TEST(EventScript, TheInteractiveFramesSettingIsTheViewersAndRoundTrips) {
   const Expected<EventScript> r = parse_event_script("{\"t\":0,\"event\":\"set\",\"interactive_frames\":false}");
   ASSERT_TRUE(r.has_value()) << r.error().message;
-  const SettingsChange& change = r->events[0].settings;
-  EXPECT_EQ(change.fields, unsigned(setting_interactive_frames));
-  EXPECT_FALSE(change.interactive_frames);
-  // It names no trackball setting: applying it leaves the trackball's as they were.
-  TrackballSettings s, before;
-  apply(change, s);
-  EXPECT_EQ(format_settings_object(s), format_settings_object(before));
+  const SettingsChange& change = settings_of(r->events[0]);
+  EXPECT_EQ(changed_names(change), std::vector<std::string>{"interactive_frames"});
+  EXPECT_FALSE(change.values.interactive_frames);
+  // It names no trackball setting: applying it leaves the trackball's as they were, and sets the viewer's.
+  SettingValues values, before;
+  apply(change, values);
+  EXPECT_EQ(format_settings_object(values.trackball), format_settings_object(before.trackball));
+  EXPECT_FALSE(values.interactive_frames);
   EXPECT_EQ(format_script_event(r->events[0]), "{\"t\":0,\"event\":\"set\",\"interactive_frames\":false}");
   EXPECT_EQ(error_of("{\"t\":0,\"event\":\"set\",\"interactive_frames\":\"off\"}"),
             "line 1: \"interactive_frames\" must be true or false, not string");
 }
 
 TEST(EventScript, ChangeBetweenNamesExactlyTheChangedFields) {
-  TrackballSettings a, b;
+  SettingValues a, b;
   EXPECT_EQ(change_between(a, b).fields, 0u);
-  b.gain = 2.0f;
-  b.frame = RotationFrame::object;
-  EXPECT_EQ(change_between(a, b).fields, static_cast<unsigned>(setting_gain | setting_frame));
-  TrackballSettings c = a;
+  b.trackball.gain = 2.0f;
+  b.trackball.frame = RotationFrame::object;
+  EXPECT_EQ(changed_names(change_between(a, b)), (std::vector<std::string>{"gain", "frame"}));
+  SettingValues c = a;
   apply(change_between(a, b), c);
-  EXPECT_EQ(c.gain, 2.0f);
-  EXPECT_EQ(c.frame, RotationFrame::object);
+  EXPECT_EQ(c.trackball.gain, 2.0f);
+  EXPECT_EQ(c.trackball.frame, RotationFrame::object);
 }
 
 InputEvent input(Type type, double t, float x = 0, float y = 0) {
@@ -141,14 +154,12 @@ TEST(EventScript, EveryInputEventRoundTripsExactlyWithShortNumbers) {
   size.kind = Kind::size;
   size.size = {1920, 1080};
   script.events.push_back(size);
-  ScriptEvent set;
-  set.kind = Kind::set;
-  set.settings.values.surface = ProjectionSurface::arcball;
-  set.settings.values.frame = RotationFrame::object;
-  set.settings.values.spin = false;
-  set.settings.values.radius_fraction = 0.7f;
-  set.settings.fields = setting_all;
-  script.events.push_back(set);
+  SettingValues values;
+  values.trackball.surface = ProjectionSurface::arcball;
+  values.trackball.frame = RotationFrame::object;
+  values.trackball.spin = false;
+  values.trackball.radius_fraction = 0.7f;
+  script.events.push_back(script_event(ChangeSettings{change_all(values, false)}, 0.0));
   double t = 0.0;
   InputEvent press = input(Type::press, t, px(rng), px(rng));
   press.mods = {true, false, true};
@@ -170,10 +181,9 @@ TEST(EventScript, EveryInputEventRoundTripsExactlyWithShortNumbers) {
   key.key = "z";
   key.mods = {true, true, false};
   script.events.push_back(script_event(key));
-  InputEvent orient = input(Type::orient, t += 0.1);
-  orient.text = "quat:0.5,0.5,0.5,0.5";
-  orient.undo_step = false;
-  script.events.push_back(script_event(orient));
+  // A float quaternion that %g would round: the line keeps every bit.
+  const glm::quat typed = glm::normalize(glm::quat(0.123456789f, -0.7071067f, 0.333333343f, 0.6f));
+  script.events.push_back(script_event(SetOrientation{typed, false}, t += 0.1));
   InputEvent drop = input(Type::drop, t += 0.1);
   drop.text = "a \"quoted\" name.glb";
   script.events.push_back(script_event(drop));
@@ -192,6 +202,14 @@ TEST(EventScript, EveryInputEventRoundTripsExactlyWithShortNumbers) {
     EXPECT_EQ(a.t_s, b.t_s) << i;
     EXPECT_EQ(a.size, b.size) << i;
     EXPECT_EQ(b.line, static_cast<int>(i) + 1);
+    if (a.kind == Kind::command) {
+      EXPECT_EQ(a.command.index(), b.command.index()) << i;
+      if (const auto* orient = std::get_if<SetOrientation>(&a.command)) {
+        const SetOrientation& back = std::get<SetOrientation>(b.command);
+        EXPECT_EQ(std::memcmp(&orient->orientation, &back.orientation, sizeof(glm::quat)), 0) << i;
+        EXPECT_EQ(orient->undo_step, back.undo_step) << i;
+      }
+    }
     if (a.kind != Kind::input) continue;
     EXPECT_EQ(a.input.type, b.input.type) << i;
     EXPECT_EQ(a.input.time_s, b.input.time_s) << i;
@@ -201,12 +219,12 @@ TEST(EventScript, EveryInputEventRoundTripsExactlyWithShortNumbers) {
     EXPECT_EQ(a.input.scroll_y, b.input.scroll_y) << i;
     EXPECT_EQ(a.input.key, b.input.key) << i;
     EXPECT_EQ(a.input.text, b.input.text) << i;
-    EXPECT_EQ(a.input.undo_step, b.input.undo_step) << i;
     EXPECT_EQ(a.input.width, b.input.width) << i;
     EXPECT_EQ(a.input.height, b.input.height) << i;
   }
-  TrackballSettings back;
-  apply(r->events[1].settings, back);
+  SettingValues back_values;
+  apply(settings_of(r->events[1]), back_values);
+  const TrackballSettings& back = back_values.trackball;
   EXPECT_EQ(back.surface, ProjectionSurface::arcball);
   EXPECT_EQ(back.frame, RotationFrame::object);
   EXPECT_FALSE(back.spin);
@@ -224,8 +242,8 @@ TEST(EventScript, EveryInputEventRoundTripsExactlyWithShortNumbers) {
 TEST(EventScript, BadInputNamesTheLine) {
   const std::string ok = "{\"t\":0,\"event\":\"frame\"}\n";
   EXPECT_EQ(error_of(ok + "{\"t\":1,\"event\":\"jump\"}"),
-            "line 2: unknown event \"jump\" (one of press, move, release, scroll, key, orient, drop, resize, size, "
-            "view, set, frame)");
+            "line 2: unknown event \"jump\" (one of press, move, release, scroll, key, drop, resize, orient, camera, "
+            "open, action, set, size, view, frame)");
   EXPECT_EQ(error_of(ok + "{\"t\":1,\"event\":\"move\",\"x\":1,\"y\":2,\"z\":3}"),
             "line 2: unknown field \"z\" in a move event");
   EXPECT_EQ(error_of("{\"t\":0,\"event\":\"set\",\"variant\":\"relative\"}"),

@@ -111,12 +111,9 @@ TEST(OneTruth, SkippingTheBackTransformIsASettingLikeTheOthers) {
   ASSERT_EQ(replay_line(viewer, "{\"t\":0,\"event\":\"set\",\"skip_back_transform\":true,\"frame\":\"object\"}\n"), "");
   EXPECT_TRUE(viewer.trackball().settings().skip_back_transform);
   EXPECT_TRUE(member(member(state_of(viewer), "settings"), "skip_back_transform").boolean);
-  TrackballSettings before;
-  const SettingsChange change = change_between(before, viewer.trackball().settings());
-  EXPECT_EQ(change.fields, static_cast<unsigned>(setting_skip_back_transform | setting_frame));
-  ScriptEvent e;
-  e.kind = ScriptEvent::Kind::set;
-  e.settings = change;
+  const SettingsChange change = change_between(SettingValues{}, SettingValues{viewer.trackball().settings()});
+  EXPECT_EQ(changed_names(change), (std::vector<std::string>{"frame", "skip_back_transform"}));
+  const ScriptEvent e = script_event(ChangeSettings{change}, 0.0);
   EXPECT_NE(format_script_event(e).find("\"skip_back_transform\":true"), std::string::npos);
   EXPECT_EQ(replay_line(viewer, "{\"t\":0,\"event\":\"set\",\"skip_back_transform\":1}\n").find("line 1"), 0u);
 }

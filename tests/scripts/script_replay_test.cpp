@@ -141,7 +141,8 @@ TEST(ScriptRecorder, ARecordingReplaysToTheStateTheViewerHad) {
   live.set_window_size({800, 600});
   ScriptRecorder recorder;
   const double t0 = 100.0;  // a host clock that did not start at 0
-  recorder.start({800, 600}, live.trackball().settings(), live.settings().ball_follows_model, t0);
+  recorder.start({800, 600}, {live.trackball().settings(), live.settings().interactive_frames},
+                 live.settings().ball_follows_model, t0);
   auto feed = [&](InputEvent e, bool captured = false) {
     e.time_s += t0;
     live.advance(e.time_s);
@@ -172,10 +173,12 @@ TEST(ScriptRecorder, ARecordingReplaysToTheStateTheViewerHad) {
   InputEvent f9 = key;
   f9.key = "f9";  // the host's own key: not in the script
   feed(f9);
-  TrackballSettings s = live.trackball().settings();
-  s.surface = ProjectionSurface::arcball;
-  live.trackball().set_settings(s);
-  recorder.record_settings(s, true, t0 + 0.8);
+  // The Trackball panel's change, as the window runs it: recorded, then run.
+  SettingsChange arcball;
+  arcball.values.trackball.surface = ProjectionSurface::arcball;
+  arcball.fields = setting_bit("surface");
+  recorder.record(ChangeSettings{arcball}, t0 + 0.8);
+  live.run(ChangeSettings{arcball}, t0 + 0.8);
   feed(pointer(T::press, 0.9, 300, 300));
   feed(pointer(T::move, 1.0, 350, 320));
   feed(pointer(T::release, 1.0, 350, 320));
@@ -260,13 +263,14 @@ TEST(TrackballStateJson, TheSettingsObjectIsAValidSetLine) {
   line.end_object();
   const Expected<EventScript> r = parse_event_script(line.str());
   ASSERT_TRUE(r.has_value()) << r.error().message << "\n" << line.str();
-  TrackballSettings back;
-  apply(r->events[0].settings, back);
+  SettingValues back_values;
+  apply(std::get<ChangeSettings>(r->events[0].command).change, back_values);
+  const TrackballSettings& back = back_values.trackball;
   EXPECT_EQ(back.surface, s.surface);
   EXPECT_EQ(back.frame, s.frame);
   EXPECT_EQ(back.gain, s.gain);
   EXPECT_EQ(back.snap_deg, s.snap_deg);
-  EXPECT_EQ(r->events[0].settings.fields, static_cast<unsigned>(setting_all));
+  EXPECT_EQ(std::get<ChangeSettings>(r->events[0].command).change.fields, trackball_setting_bits());
 }
 
 TEST(TrackballStateJson, WritesAFileOrSaysWhyNot) {

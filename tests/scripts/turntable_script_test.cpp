@@ -33,11 +33,11 @@ TEST(TurntableScript, SetLinesParseAndPrintBack) {
       "{\"t\":0,\"event\":\"set\",\"variant\":\"turntable\",\"up_axis\":\"z\",\"clamp_elevation\":false,"
       "\"flick_min_deg_s\":30}\n");
   ASSERT_EQ(script.events.size(), 1u);
-  const SettingsChange& c = script.events[0].settings;
-  EXPECT_EQ(c.values.mode, DragMode::turntable);
-  EXPECT_EQ(c.values.up_axis, UpAxis::z);
-  EXPECT_FALSE(c.values.clamp_elevation);
-  EXPECT_FLOAT_EQ(c.values.flick_min_deg_s, 30.0f);
+  const SettingsChange& c = std::get<ChangeSettings>(script.events[0].command).change;
+  EXPECT_EQ(c.values.trackball.mode, DragMode::turntable);
+  EXPECT_EQ(c.values.trackball.up_axis, UpAxis::z);
+  EXPECT_FALSE(c.values.trackball.clamp_elevation);
+  EXPECT_FLOAT_EQ(c.values.trackball.flick_min_deg_s, 30.0f);
   EXPECT_EQ(format_script_event(script.events[0]),
             "{\"t\":0,\"event\":\"set\",\"variant\":\"turntable\",\"up_axis\":\"z\",\"clamp_elevation\":false,"
             "\"flick_min_deg_s\":30}");

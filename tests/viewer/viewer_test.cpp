@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "math/rotation_spec.h"
+
 #include "lab/trackball_lab.h"
 #include "math/quaternion.h"
 #include "mesh/shapes.h"
@@ -39,13 +41,11 @@ InputEvent key(const std::string& name, double t, Modifiers mods = {}) {
   return e;
 }
 
-InputEvent orient(const std::string& spec, double t, bool undo_step = true) {
-  InputEvent e;
-  e.type = T::orient;
-  e.text = spec;
-  e.undo_step = undo_step;
-  e.time_s = t;
-  return e;
+// A typed orientation as the Orientation panel asks for it: a command of its exact quaternion.
+ViewerCommand orient(const std::string& spec, bool undo_step = true) {
+  const Expected<ParsedRotation> parsed = parse_rotation_spec(spec);
+  EXPECT_TRUE(parsed.has_value()) << spec;
+  return SetOrientation{parsed ? glm::quat(parsed->rotation) : glm::quat(1, 0, 0, 0), undo_step};
 }
 
 const Modifiers kCtrl{false, true, false};
@@ -189,7 +189,7 @@ TEST_F(ViewerTest, OneUndoHistoryForEveryOrientationChange) {
   EXPECT_EQ(q(), top);
   // A new change after an undo drops the redo branch, and only it.
   handle(key("z", t, kCtrl));
-  handle(orient("axis:1,0,0:30", t));
+  viewer.run(orient("axis:1,0,0:30"), t);
   const glm::quat typed = q();
   EXPECT_LT(degrees_between(typed, glm::angleAxis(glm::radians(30.0f), glm::vec3(1, 0, 0))), 1e-4f);
   EXPECT_EQ(viewer.trackball().redo_depth(), 0u);
@@ -201,19 +201,9 @@ TEST_F(ViewerTest, OneUndoHistoryForEveryOrientationChange) {
   EXPECT_EQ(q(), glm::quat(1, 0, 0, 0));
   // A slider's live value is no step of its own.
   const std::size_t depth = viewer.trackball().undo_depth();
-  handle(orient("axis:0,1,0:10", t, false));
-  handle(orient("axis:0,1,0:20", t, false));
+  viewer.run(orient("axis:0,1,0:10", false), t);
+  viewer.run(orient("axis:0,1,0:20", false), t);
   EXPECT_EQ(viewer.trackball().undo_depth(), depth);
-}
-
-TEST_F(ViewerTest, ARefusedTypedValueChangesNothingAndSaysWhy) {
-  drag(30, 10);
-  const glm::quat before = q();
-  const std::size_t depth = viewer.trackball().undo_depth();
-  handle(orient("matrix:1,0,0,0,2,0,0,0,1", t));
-  EXPECT_EQ(q(), before);
-  EXPECT_EQ(viewer.trackball().undo_depth(), depth);
-  EXPECT_EQ(viewer.status().rfind("orientation refused: ", 0), 0u) << viewer.status();
 }
 
 // R returns to the start view of everything that turns the model: the trackball and the arbitrary-axis turn.
@@ -255,7 +245,7 @@ TEST_F(ViewerTest, EveryKeyInTheTableActs) {
     const ViewerSettings view_before = v.settings();
     const float zoom_before = v.camera_state().zoom;
     // Give undo something to undo, and redo something to redo.
-    v.handle(orient("axis:0,0,1:40", 0.0));
+    v.run(orient("axis:0,0,1:40"), 0.0);
     if (b.action == ViewerAction::redo) v.handle(key("z", 0.0, kCtrl));
     const glm::quat start = v.trackball().orientation();
     v.handle(key(b.key, 1.0, mods));
@@ -379,12 +369,7 @@ TEST(ViewerCameras, CStepsThroughTheFilesPlacedCamerasAndBack) {
   EXPECT_EQ(viewer.camera_view().eye, framing_eye);
   // The trackball still turns the model in front of the file's camera.
   press_c(4.0);
-  InputEvent turn;
-  turn.type = InputEvent::Type::orient;
-  turn.text = "axis:0,1,0:90";
-  turn.undo_step = true;
-  turn.time_s = 5.0;
-  viewer.handle(turn);
+  viewer.run(orient("axis:0,1,0:90"), 5.0);
   EXPECT_LT(glm::length(viewer.trackball().orientation() * glm::vec3(1, 0, 0) - glm::vec3(0, 0, -1)), 1e-5f);
   EXPECT_EQ(viewer.camera_state().file_camera, 0);
 }

@@ -86,7 +86,8 @@ TEST(Window, ATypedEulerTripleAppliesOnTheFirstEnter) {
   EXPECT_LT(degrees_between(run.orientation, expected), 1e-4);
   EXPECT_EQ(run.exit_code, 0) << "Ctrl+Q quits even while a text field has the keyboard";
   const std::string recording = read_text(run.dir + "/record.jsonl");
-  EXPECT_NE(recording.find("\"event\":\"orient\""), std::string::npos) << recording;
+  // The panel's command, recorded as the exact float quaternion it set (no text to parse back).
+  EXPECT_NE(recording.find("\"event\":\"orient\",\"quat\":["), std::string::npos) << recording;
 }
 
 // What the window recorded (--record) replays headless to the orientation the window had (--state-out).
