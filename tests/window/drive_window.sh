@@ -21,6 +21,8 @@
 #   refuse_then_drag  click at (DX, DY) (a field of the Orientation panel), type 0, 0, 0, 0 and Enter
 #                (refused; OUTDIR/held.png), then drag by (100, 40) over the view (OUTDIR/rest.png 1 s later)
 #   snap         drag by (DX, DY), then S over the view (the snap animates to an axis-aligned orientation)
+#   drag_click   drag by (100, 40), then click at (DX, DY) (a panel's button: OUTDIR/held.png before it,
+#                OUTDIR/rest.png 0.3 s after)
 #   click        OUTDIR/held.png, then click at (DX, DY) (e.g. a panel's title: it opens or closes), then wait
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
@@ -160,6 +162,16 @@ case "$scenario" in
   click)
     screenshot "$out/held.png"
     xdotool mousemove --window "$wid" "$dx" "$dy" click 1
+    ;;
+  drag_click)
+    cx=$dx cy=$dy dx=100 dy=40
+    drag
+    xdotool mouseup 1
+    sleep 0.4
+    screenshot "$out/held.png"
+    xdotool mousemove --window "$wid" "$cx" "$cy" click 1
+    sleep 0.3
+    screenshot "$out/rest.png"
     ;;
   snap)
     drag

@@ -90,6 +90,18 @@ TEST(Window, ATypedEulerTripleAppliesOnTheFirstEnter) {
   EXPECT_NE(recording.find("\"event\":\"orient\",\"quat\":["), std::string::npos) << recording;
 }
 
+// A panel's button is a command, not a key: Reset after a drag is one "action" line, acts without the
+// typing filter's wait, and replays from the recording.
+TEST(Window, APanelButtonIsACommandNotAKey) {
+  // At 1280x800 the Trackball panel's Reset button is at (125, 466).
+  WindowRun run = run_window("window_panel_reset", "drag_click", 125, 466);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_LT(degrees_between(run.orientation, glm::dquat(1, 0, 0, 0)), 1e-9) << "Reset did not act";
+  const std::string recording = read_text(run.dir + "/record.jsonl");
+  EXPECT_NE(recording.find("\"event\":\"action\",\"action\":\"reset\""), std::string::npos) << recording;
+  EXPECT_EQ(recording.find("\"key\":\"r\""), std::string::npos) << recording;
+}
+
 // What the window recorded (--record) replays headless to the orientation the window had (--state-out).
 TEST(Window, ARecordingReplaysHeadlessToTheWindowsOrientation) {
   WindowRun run = run_window("window_record", "drag", 150, -70);
