@@ -44,6 +44,11 @@ struct InputEvent {
   glm::vec2 position() const { return {static_cast<float>(x), static_cast<float>(y)}; }
 };
 
+// A pointer event (press, move, release, scroll) of the left button at (x, y) window units, at t_s.
+InputEvent pointer_event(InputEvent::Type type, double t_s, float x, float y);
+// A key event of a key_names() name, at t_s.
+InputEvent key_event(const std::string& key, double t_s, Modifiers mods = {});
+
 const char* name_of(InputEvent::Type type);
 const char* name_of(MouseButton button);
 

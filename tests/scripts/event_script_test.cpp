@@ -137,14 +137,8 @@ TEST(EventScript, ChangeBetweenNamesExactlyTheChangedFields) {
   EXPECT_EQ(c.trackball.frame, RotationFrame::object);
 }
 
-InputEvent input(Type type, double t, float x = 0, float y = 0) {
-  InputEvent e;
-  e.type = type;
-  e.time_s = t;
-  e.x = x;
-  e.y = y;
-  return e;
-}
+// An event of any type at (x, y): the fields the type does not use are set below where it needs them.
+InputEvent input(Type type, double t, float x = 0, float y = 0) { return pointer_event(type, t, x, y); }
 
 TEST(EventScript, EveryInputEventRoundTripsExactlyWithShortNumbers) {
   std::mt19937 rng(4);

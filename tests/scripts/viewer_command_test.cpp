@@ -17,25 +17,23 @@
 namespace qv {
 namespace {
 
-InputEvent pointer(InputEvent::Type type, double t, float x, float y) {
-  InputEvent e;
-  e.type = type;
-  e.time_s = t;
-  e.x = x;
-  e.y = y;
-  return e;
-}
-
-// A drag of 120 units to the right at the window's centre, ending at t = 0.2 (no flick: it rests first).
-void drag(Viewer& v) {
-  v.advance(0.0);  // the ball sits in the window
-  v.handle(pointer(InputEvent::Type::press, 0.0, 400, 300));
-  v.handle(pointer(InputEvent::Type::move, 0.1, 520, 300));
-  v.handle(pointer(InputEvent::Type::move, 0.15, 520, 300));
-  v.advance(0.2);
-  v.handle(pointer(InputEvent::Type::release, 0.2, 520, 300));
-  EXPECT_GT(angle_between(v.trackball().orientation(), glm::quat(1, 0, 0, 0)), 0.1f);
-}
+// Two viewers after the same drag of 120 units to the right at the window's centre, ending at t = 0.2
+// (no flick: it rests first); one is given a key, the other the panel's command.
+struct TwoDraggedViewers {
+  Viewer by_key, by_panel;
+  TwoDraggedViewers() {
+    for (Viewer* v : {&by_key, &by_panel}) {
+      v->set_window_size({800, 600});
+      v->advance(0.0);  // the ball sits in the window
+      v->handle(pointer_event(InputEvent::Type::press, 0.0, 400, 300));
+      v->handle(pointer_event(InputEvent::Type::move, 0.1, 520, 300));
+      v->handle(pointer_event(InputEvent::Type::move, 0.15, 520, 300));
+      v->advance(0.2);
+      v->handle(pointer_event(InputEvent::Type::release, 0.2, 520, 300));
+      EXPECT_GT(angle_between(v->trackball().orientation(), glm::quat(1, 0, 0, 0)), 0.1f);
+    }
+  }
+};
 
 std::vector<ViewerCommand> commands_of(Viewer& viewer, const PanelOutput& out) {
   PanelContext context;
@@ -111,17 +109,9 @@ TEST(ViewerCommand, ATypedQuaternionKeepsEveryBit) {
 }
 
 TEST(ViewerCommand, UndoFromThePanelEqualsCtrlZ) {
-  Viewer by_key, by_panel;
-  for (Viewer* v : {&by_key, &by_panel}) {
-    v->set_window_size({800, 600});
-    drag(*v);
-  }
-  InputEvent ctrl_z;
-  ctrl_z.type = InputEvent::Type::key;
-  ctrl_z.key = "z";
-  ctrl_z.mods.ctrl = true;
-  ctrl_z.time_s = 1.0;
-  by_key.handle(ctrl_z);
+  TwoDraggedViewers v;
+  Viewer &by_key = v.by_key, &by_panel = v.by_panel;
+  by_key.handle(key_event("z", 1.0, Modifiers{false, true, false}));
   PanelOutput out;
   out.undo = true;
   const std::vector<ViewerCommand> commands = commands_of(by_panel, out);
@@ -134,16 +124,9 @@ TEST(ViewerCommand, UndoFromThePanelEqualsCtrlZ) {
 }
 
 TEST(ViewerCommand, ALetterButtonActsAtOnceButItsKeyWaitsForTheTypingFilter) {
-  Viewer by_key, by_panel;
-  for (Viewer* v : {&by_key, &by_panel}) {
-    v->set_window_size({800, 600});
-    drag(*v);
-  }
-  InputEvent r;
-  r.type = InputEvent::Type::key;
-  r.key = "r";
-  r.time_s = 1.0;
-  by_key.handle(r);
+  TwoDraggedViewers v;
+  Viewer &by_key = v.by_key, &by_panel = v.by_panel;
+  by_key.handle(key_event("r", 1.0));
   EXPECT_NE(by_key.trackball().orientation(), glm::quat(1, 0, 0, 0));  // held 0.1 s: it may be typing
   by_panel.run(RunAction{ViewerAction::reset}, 1.0);
   EXPECT_EQ(by_panel.trackball().orientation(), glm::quat(1, 0, 0, 0));

@@ -13,14 +13,7 @@
 namespace qv {
 namespace {
 
-InputEvent key(const std::string& name, double t, Modifiers mods = {}) {
-  InputEvent e;
-  e.type = InputEvent::Type::key;
-  e.key = name;
-  e.mods = mods;
-  e.time_s = t;
-  return e;
-}
+InputEvent key(const std::string& name, double t, Modifiers mods = {}) { return key_event(name, t, mods); }
 
 struct TypingKeysTest : ::testing::Test {
   Viewer viewer;
