@@ -1,7 +1,7 @@
 // window_session.h: the interactive viewer's options and the session main.cpp's recipe drives: it passes each
-// window event to Viewer::handle (recording it when asked), runs the panels, and carries out what the
-// viewer asks of the host (quit, screenshots, recording, the title). Everything here is reachable from
-// tests; main.cpp holds only the order of the steps.
+// window event to Viewer::handle and each panel command to Viewer::run (recording them when asked), runs
+// the panels, and carries out what the viewer asks of the host (quit, screenshots, recording, the title).
+// Everything here is reachable from tests; main.cpp holds only the order of the steps.
 #pragma once
 
 #include <ostream>

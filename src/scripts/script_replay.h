@@ -1,9 +1,9 @@
-// script_replay.h: an event script played into a Viewer through Viewer::handle, the window's own entry:
-// before each line the viewer is advanced to the line's t (spin and snap run, the ball follows the
-// window), then the line's event is handled as the window handles it (Viewer::handle for input,
-// Viewer::run for a command); a "size" line sets the window's size. A double-click pick is drawn for at once (it reads
-// the depth buffer), into the bound framebuffer of framebuffer_size pixels. Time comes only from the script, so a
-// replay gives the same state on every machine.
+// script_replay.h: an event script played into a Viewer through the window's own entries: before each line
+// the viewer is advanced to the line's t (spin and snap run, the ball follows the window), then the line
+// is handled as the window handles it (Viewer::handle for input, Viewer::run for a command); a "size"
+// line sets the window's size. A double-click pick is drawn for at once (it reads the depth buffer), into
+// the bound framebuffer of framebuffer_size pixels. Time comes only from the script, so a replay gives
+// the same state on every machine.
 #pragma once
 
 #include <cstddef>

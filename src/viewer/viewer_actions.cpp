@@ -1,5 +1,6 @@
 // The viewer's actions: which keys reach the view, and what each key of the key table (and each panel
-// button, which sends the same key) does to the orientation, the trackball settings, the camera and the host.
+// button, a RunAction command of the same action: viewer_command.h) does to the orientation, the trackball
+// settings, the camera and the host.
 #include <cstdio>
 
 #include <glm/gtc/quaternion.hpp>
