@@ -94,7 +94,7 @@ int run_window(int argc, char** argv) {
     session.poll_returned();
     if (!session.needs_frame()) continue;
     session.run_panels();
-    viewer.frame(window->time_s(), window->window_size(), window->framebuffer_size());
+    session.draw_view();          // the 3D view at the time needs_frame() advanced to
     session.after_view();         // a screenshot without the panels is taken here
     ui.draw(viewer.repainted());  // the panels over what the frame repainted
     session.after_frame();

@@ -91,7 +91,9 @@ void WindowSession::handle(const InputEvent& e) {
 bool WindowSession::needs_frame() {
   const double now = window_.time_s();
   frame_start_s_ = now;
-  viewer_.advance(now);  // status messages expire, a finished load arrives
+  // The frame's one advance: time moves to now (status messages expire, a finished load arrives, a spin
+  // turns) and this turn's frame, if one is drawn, shows that moment.
+  viewer_.advance(now);
   recorder_.record_settings(viewer_.trackball().settings(), viewer_.settings().ball_follows_model, now);
   recorder_.record_interactive_frames(viewer_.settings().interactive_frames, now);
   quitting_ = quitting_ || window_.should_close() || (options_.exit_after_s > 0.0 && now >= options_.exit_after_s);
@@ -122,6 +124,8 @@ void WindowSession::run_panels() {
   const ScreenRect view = viewer_.viewport();
   recorder_.record_view({view.x, view.y, view.w, view.h}, viewer_.view_tilt(), now);
 }
+
+void WindowSession::draw_view() { viewer_.draw(window_.framebuffer_size()); }
 
 void WindowSession::after_view() {
   requests_ = viewer_.take_requests();

@@ -1,7 +1,8 @@
 // window_session.h: the interactive viewer's options and the session main.cpp's recipe drives: it passes each
 // window event to Viewer::handle (recording it when asked), runs the panels, and carries out what the
-// viewer asks of the host (quit, screenshots, recording, the title). Everything here is reachable from
-// tests; main.cpp holds only the order of the steps.
+// viewer asks of the host (quit, screenshots, recording, the title). It alone paces the frames: how long
+// the loop sleeps, whether a turn draws, and the turn's one Viewer::advance (in needs_frame). Everything
+// here is reachable from tests; main.cpp holds only the order of the steps.
 #pragma once
 
 #include <ostream>
@@ -57,6 +58,9 @@ class WindowSession {
   void run_panels();
   // The frames so far, as STATE.json reports them.
   FrameReport frame_report() const;
+  // The 3D view, into the back buffer. Time advanced once this turn, in needs_frame(): the view is drawn at
+  // that time, after the panels had their say.
+  void draw_view();
   // After the 3D frame, before the panels are drawn over it: what the viewer asks of the host, and a
   // screenshot without panels.
   void after_view();

@@ -4,24 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "math/rotation_spec.h"
-#include "mesh/shapes.h"
 #include "render/frame_target.h"
-#include "render/pixel_rects.h"
-#include "ui/axis_demo.h"
 #include "viewer/file_camera.h"
 #include "viewer/overlay_lines.h"
 #include "viewer/scene_key.h"
 
 namespace qv {
-namespace {
-
-// Towards the light, in camera space: upper left, in front.
-const glm::vec3 kLightFromCamera = glm::normalize(glm::vec3(-0.45f, 0.65f, 0.6f));
-
-}  // namespace
 
 Viewer::Viewer() = default;
 Viewer::~Viewer() = default;
@@ -114,7 +103,7 @@ bool Viewer::moving_by_itself() const {
 bool Viewer::in_motion(double t_s) const { return moving_by_itself() || t_s - last_motion_s_ < still_delay_s; }
 
 double Viewer::still_frame_at_s() const {
-  if (!shown_interactive_ || trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
+  if (!composition_.shown_interactive() || trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
       last_motion_s_ < 0.0)
     return -1.0;
   return last_motion_s_ + still_delay_s;
@@ -339,10 +328,7 @@ void Viewer::advance(double t_s) {
     flash_.clear();
     dirty_ = true;
   }
-  const ScreenRect view = viewport();
-  camera_view_ = active_file_camera() ? file_camera_view(*active_file_camera(), bounds_, view)
-                                      : frame_camera(bounds_, camera_state_, view);
-  update_trackball_geometry(view);
+  update_view_geometry();
   trackball_.update(t_s);
   // A damped spin whose whole remaining travel moves the ball's rim less than half a pixel is over: the
   // trackball would turn it on for seconds more, invisibly, and the still frame waits for it.
@@ -366,248 +352,76 @@ void Viewer::advance(double t_s) {
     axis_demo_last_s_ = -1.0;
   }
   last_time_s_ = t_s;
-  if (automatic_quality_) {
-    // Progressive: after an interactive frame that was not the full picture (a simplified level, fewer
-    // samples, a smaller scale) the still frame comes in two, the full mesh at full resolution without
-    // multisampling first (a third of the time at 1M triangles), antialiased in the next frame. Decided
-    // from the frame on screen, so advancing twice before a draw decides the same.
-    const bool from_unsampled = still_samples_ > 1 && shown_interactive_ && shown_reduced_;
-    if (settings_.interactive_frames && in_motion(t_s))
-      quality_ = interactive_quality_.interactive();
-    else
-      quality_ = from_unsampled ? interactive_quality_.draft_still() : interactive_quality_.still();
-  }
 }
 
-// Whether a frame drew less than the full picture: a simplified level, fewer samples, a smaller scale.
-static bool reduced(const FrameQuality& quality, int still_samples) {
-  return quality.lod_level != 0 || quality.samples < still_samples || quality.scale < 1.0f;
+void Viewer::update_view_geometry() {
+  const ScreenRect view = viewport();
+  camera_view_ = active_file_camera() ? file_camera_view(*active_file_camera(), bounds_, view)
+                                      : frame_camera(bounds_, camera_state_, view);
+  update_trackball_geometry(view);
 }
 
-// The viewport in framebuffer pixels, GL's origin (bottom-left), rounded outwards to whole pixels.
-static PixelRect framebuffer_rect(const ScreenRect& r, glm::ivec2 window_size, glm::ivec2 framebuffer_size) {
-  glm::vec2 scale = glm::vec2(framebuffer_size) / glm::max(glm::vec2(window_size), glm::vec2(1.0f));
-  int x0 = static_cast<int>(std::floor(r.x * scale.x)), x1 = static_cast<int>(std::ceil(r.right() * scale.x));
-  int top = static_cast<int>(std::floor(r.y * scale.y)), bottom = static_cast<int>(std::ceil(r.bottom() * scale.y));
-  x0 = std::clamp(x0, 0, framebuffer_size.x), x1 = std::clamp(x1, x0, framebuffer_size.x);
-  top = std::clamp(top, 0, framebuffer_size.y), bottom = std::clamp(bottom, top, framebuffer_size.y);
-  return {x0, framebuffer_size.y - bottom, x1 - x0, bottom - top};
+FrameQuality Viewer::automatic_frame_quality(double t_s) const {
+  if (settings_.interactive_frames && in_motion(t_s)) return interactive_quality_.interactive();
+  // Progressive: after an interactive frame that was not the full picture (a simplified level, fewer
+  // samples, a smaller scale) the still frame comes in two, the full mesh at full resolution without
+  // multisampling first (a third of the time at 1M triangles), antialiased in the next frame. Decided
+  // from the frame on screen.
+  const bool from_unsampled = still_samples_ > 1 && composition_.shown_interactive() && composition_.shown_reduced();
+  return from_unsampled ? interactive_quality_.draft_still() : interactive_quality_.still();
+}
+
+SceneState Viewer::scene_state(glm::ivec2 framebuffer_size, const FrameQuality& quality) const {
+  SceneState s;
+  s.framebuffer_size = framebuffer_size;
+  s.window_size = window_size_;
+  s.viewport = viewport();
+  s.quality = quality;
+  s.mesh_generation = mesh_generation_;
+  s.hide_model = hide_model_;
+  s.orientation = trackball_.orientation();
+  s.model_frame = model_frame_;
+  s.pivot = pivot_;
+  s.model_radius = bounds_.radius;
+  s.camera = camera_view_;
+  s.tilt = camera_state_.tilt;
+  const CameraSummary* file_camera = active_file_camera();
+  if (file_camera) s.file_camera_rotation = glm::quat(file_camera->rotation);
+  s.axis_rotation = axis_demo_rotation();
+  s.ghosts = &ghosts_;
+  s.rings = &rings_;
+  s.world_lines = &world_lines_;
+  s.overlay_lines = settings_.show_overlay ? &screen_lines_ : nullptr;
+  return s;
 }
 
 void Viewer::draw(glm::ivec2 framebuffer_size) {
-  const glm::ivec2 window_size = window_size_;
+  // The panels ran after advance() and may have moved the viewport: the camera and the ball follow it.
+  update_view_geometry();
+  if (automatic_quality_) quality_ = automatic_frame_quality(last_time_s_);
   dirty_ = false;
   animation_requested_ = false;  // the panels ask again after this frame if they still animate
-  scene_drawn_ = false;
-  repainted_.clear();
+  composition_.begin_frame();
   if (!gl_ready_ || framebuffer_size.x <= 0 || framebuffer_size.y <= 0) return;  // minimised: nothing to draw
-  const AxisDemoSettings& demo = settings_.axis_demo;
 
   // A pick reads the depth of the picture the user clicked on: drawn whole, at full size.
-  FrameQuality quality = quality_;
-  if (pick_pending_) quality = FrameQuality{};
-  const float scale = std::clamp(quality.scale, InteractiveQuality::kMinScale, 1.0f);
-  const glm::ivec2 layer_size =
-      scale < 1.0f ? glm::max(glm::ivec2(glm::ceil(glm::vec2(framebuffer_size) * scale)), glm::ivec2(1))
-                   : framebuffer_size;
-  const ScreenRect view = viewport();
-  const PixelRect view_px = framebuffer_rect(view, window_size, layer_size);
-
-  glm::quat q = trackball_.orientation();
-  // The camera's axes in world: the tilt undone, or the file camera's node rotation.
-  const CameraSummary* file_camera = active_file_camera();
-  const glm::quat camera_axes =
-      file_camera ? glm::normalize(glm::quat(file_camera->rotation)) : glm::conjugate(camera_state_.tilt);
-  const glm::vec3 light_world = camera_axes * kLightFromCamera;
-  MeshDrawParams params;
-  params.pivot = pivot_;
-  params.projection = camera_view_.projection;
-  params.axis_rotation = axis_demo_rotation();
-  params.axis_pivot = demo.point;
-  if (demo.enabled && demo.shader_form == AxisShaderForm::matrix) {  // the same turn, as the literal composite
-    params.axis_as_matrix = true;
-    params.axis_matrix = glm::mat4(axis_demo_composite(demo));
-  }
-  if (settings_.orbit_camera) {
-    // The camera orbits the pivot by q^-1: the same picture as turning the object by q, but the light
-    // travels with the camera, so the model's shading stays put.
-    glm::mat4 orbit =
-        glm::translate(glm::mat4(1.0f), pivot_) * glm::mat4_cast(q) * glm::translate(glm::mat4(1.0f), -pivot_);
-    params.view = camera_view_.view * orbit;
-    params.orientation = model_frame_;
-    params.eye_world = pivot_ + glm::conjugate(q) * (camera_view_.eye - pivot_);
-    params.light_dir_world = glm::conjugate(q) * light_world;
-  } else {
-    params.orientation = glm::normalize(q * model_frame_);
-    params.view = camera_view_.view;
-    params.eye_world = camera_view_.eye;
-    params.light_dir_world = light_world;
-  }
-  params.pbr = settings_.shading == Shading::pbr;
-  // The rig and the environment are fixed to the camera; in orbit mode its axes turn by q^-1 as well.
-  params.rig_to_world = glm::mat3_cast(settings_.orbit_camera ? glm::conjugate(q) * camera_axes : camera_axes);
-
-  // The axis lives in the frame the model is drawn in (the orbit included); the panels' lines are in the
-  // scene as seen with the object turned (gimbal rings follow the orientation, not the camera).
-  axis_lines_.clear();
-  if (demo.enabled && demo.draw_axis && glm::length(demo.direction) > 1e-6f) {
-    glm::vec3 d = glm::normalize(demo.direction) * std::max(bounds_.radius, 1e-3f) * 1.6f;
-    axis_lines_.segment(demo.point - d, demo.point + d, {1.0f, 0.85f, 0.2f, 1.0f});
-  }
+  const FrameQuality quality = pick_pending_ ? FrameQuality{} : quality_;
   screen_lines_.clear();
   if (settings_.show_overlay) build_overlay_lines(trackball_, screen_lines_);
-
-  // Everything the draw calls below depend on.
-  SceneKey key;
-  key.add(layer_size).add(framebuffer_size).add(window_size).add(view_px.x).add(view_px.y).add(view_px.w);
-  key.add(view_px.h).add(quality.lod_level).add(quality.samples).add(scale).add(mesh_generation_);
-  key.add(settings_.background).add(int(hide_model_)).add(int(settings_.show_overlay)).add(view);
-  key.add(params.orientation).add(params.pivot).add(params.axis_rotation).add(params.axis_pivot);
-  key.add(int(params.axis_as_matrix)).add(params.axis_matrix).add(params.view).add(params.projection);
-  key.add(params.eye_world).add(params.light_dir_world).add(int(params.pbr)).add(params.rig_to_world);
-  key.add(camera_view_.view).add(camera_view_.eye).add(camera_state_.tilt);
-  key.add_all(ghosts_).add_all(rings_).add_all(axis_lines_.vertices).add_all(world_lines_.vertices);
-  key.add_all(screen_lines_.vertices);
-  // A headless still picture draws straight into the framebuffer: one frame has nothing to show again,
-  // and llvmpipe compiles its copy shader anew in every process (~30 ms).
-  const bool direct = !scene_layers_ && quality.samples <= 1 && scale == 1.0f;
-  if (direct) {
-    draw_scene(view_px, layer_size, params, scale, false);
-    scene_layer_.invalidate();
-    scene_drawn_ = true;
-    ++scene_draws_;
-    world_lines_.clear();
-    shown_interactive_ = quality.interactive;
-    shown_draft_ = !quality.interactive && quality.samples < still_samples_;
-    shown_reduced_ = reduced(quality, still_samples_);
-    repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
-    repainted_size_ = {0, 0};  // the next frame through the layer repaints everything
-    framebuffer_kept_ = false;
-    damage_.clear();
-    return;
-  }
-  if (pick_pending_ || !scene_layer_.valid() || key.value() != scene_key_) {
-    // Lines keep their width on screen when the scene is drawn smaller and stretched (at least a pixel
-    // of the layer: thinner ones break up).
-    draw_scene(view_px, layer_size, params, scale, true);
-    scene_key_ = key.value();
-    scene_drawn_ = true;
-    ++scene_draws_;
-  }
-  world_lines_.clear();
-  // A layer shown again has the picture this quality draws (the key holds it).
-  shown_interactive_ = quality.interactive;
-  shown_draft_ = !quality.interactive && quality.samples < still_samples_;
-  shown_reduced_ = reduced(quality, still_samples_);
-
-  // Repaint: everything, or only the viewport if the scene changed and where the panels changed.
-  const PixelRect view_out = framebuffer_rect(view, window_size, framebuffer_size);
-  repainted_.clear();
-  if (!framebuffer_kept_ || framebuffer_size != repainted_size_ || view_out != repainted_view_) {
-    repainted_.push_back({0, 0, framebuffer_size.x, framebuffer_size.y});
+  compute_scene_params(scene_state(framebuffer_size, quality), settings_, scene_params_);
+  world_lines_.clear();  // the panels add them again for the next frame
+  if (composition_.draws_direct(scene_params_)) {
+    draw_scene(false);
+    composition_.drew_direct(framebuffer_size);
   } else {
-    if (scene_drawn_) repainted_.push_back(view_out);
-    repainted_.insert(repainted_.end(), damage_.begin(), damage_.end());
-    merge_rects(repainted_);
-  }
-  for (const PixelRect& r : repainted_) scene_layer_.present(framebuffer_size, r);
-  repainted_size_ = framebuffer_size;
-  repainted_view_ = view_out;
-  framebuffer_kept_ = false;
-  damage_.clear();
-}
-
-void Viewer::set_framebuffer_kept(bool kept, const std::vector<PixelRect>& damage) {
-  framebuffer_kept_ = kept;
-  damage_.assign(damage.begin(), damage.end());
-}
-
-void Viewer::repaint_all(glm::ivec2 framebuffer_size) {
-  repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
-  scene_layer_.present(framebuffer_size, repainted_.front());
-}
-
-void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params, float line_scale,
-                        bool into_layer) {
-  const FrameQuality quality = pick_pending_ ? FrameQuality{} : quality_;
-  if (into_layer) scene_layer_.begin(layer_size, quality.samples);
-  begin_frame(layer_size, settings_.background);
-  // A window of a pixel or two (or a viewport the panels squeezed to nothing) shows only the background.
-  const ScreenRect view = viewport();
-  if (view_px.w < 2 || view_px.h < 2 || window_size_.x < 2 || window_size_.y < 2) {
-    pick_pending_ = false;
-    if (into_layer) scene_layer_.end();
-    return;
-  }
-  set_draw_region(view_px);
-  const glm::mat4 view_projection = params.projection * params.view;
-  if (!hide_model_) mesh_renderer_.draw(gpu_mesh_, params, quality.lod_level);
-  if (pick_pending_) {
-    resolve_pick(view_px, window_size_, layer_size, view_projection);
-    dirty_ = true;  // the next frame draws the still picture again, multisampled if it was
-  }
-  const CameraSummary* file_camera = active_file_camera();
-  const glm::quat camera_axes =
-      file_camera ? glm::normalize(glm::quat(file_camera->rotation)) : glm::conjugate(camera_state_.tilt);
-  for (const GhostCopy& ghost : ghosts_) {
-    // Ghosts show absolute orientations, so they are drawn as in rotate-object mode whatever the camera
-    // does: turned about the pivot, shrunk about it, then moved by the offset.
-    MeshDrawParams g = params;
-    g.orientation = glm::normalize(ghost.orientation * model_frame_);
-    g.axis_rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
-    g.axis_as_matrix = false;
-    g.view = camera_view_.view * glm::translate(glm::mat4(1.0f), pivot_ + ghost.offset) *
-             glm::scale(glm::mat4(1.0f), glm::vec3(ghost.scale)) * glm::translate(glm::mat4(1.0f), -pivot_);
-    g.eye_world = camera_view_.eye;
-    g.light_dir_world = camera_axes * kLightFromCamera;
-    g.rig_to_world = glm::mat3_cast(camera_axes);
-    mesh_renderer_.draw(gpu_mesh_, g, quality.lod_level);
-  }
-  draw_rings(params);
-  line_renderer_.draw(axis_lines_, view_projection, false, std::max(2.0f * line_scale, 1.0f));
-  line_renderer_.draw(world_lines_, camera_view_.projection * camera_view_.view, false,
-                      std::max(2.0f * line_scale, 1.0f));
-  if (settings_.show_overlay) draw_overlay(view, line_scale);
-  reset_draw_region(layer_size);
-  if (into_layer) scene_layer_.end();
-}
-
-void Viewer::draw_rings(const MeshDrawParams& base) {
-  // A ring is the unit torus turned into its frame (u, v, u x v), scaled and moved to its centre, lit as
-  // the model is in rotate-object mode.
-  constexpr float kTubeRatio = 0.035f;
-  for (const SceneRing& ring : rings_) {
-    GpuMesh* mesh = nullptr;
-    for (auto& [color, m] : ring_meshes_)
-      if (color == ring.color) mesh = m.get();
-    if (!mesh) {
-      if (ring_meshes_.size() >= 16) continue;  // a panel sending ever new colours must not grow this
-      ring_meshes_.emplace_back(ring.color, std::make_unique<GpuMesh>());
-      mesh = ring_meshes_.back().second.get();
-      mesh->upload(make_torus(kTubeRatio, 96, 12, ring.color));
+    const std::uint64_t key = scene_key(scene_params_);
+    if (pick_pending_ || !composition_.layer_holds(key)) {
+      draw_scene(true);
+      composition_.drew_into_layer(key);
     }
-    glm::vec3 u = glm::normalize(ring.u), v = glm::normalize(ring.v - glm::dot(ring.v, u) * u);
-    if (!std::isfinite(u.x) || !std::isfinite(v.x) || !(ring.radius > 0.0f)) continue;
-    MeshDrawParams p = base;
-    p.orientation = glm::normalize(glm::quat_cast(glm::mat3(u, v, glm::cross(u, v))));
-    p.pivot = glm::vec3(0.0f);
-    p.axis_rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
-    p.axis_as_matrix = false;
-    p.view = camera_view_.view * glm::translate(glm::mat4(1.0f), ring.center) *
-             glm::scale(glm::mat4(1.0f), glm::vec3(ring.radius));
-    p.eye_world = camera_view_.eye;
-    p.light_dir_world = glm::conjugate(camera_state_.tilt) * kLightFromCamera;
-    p.pbr = false;  // the rings are diagram, drawn in the teaching shading whatever the model's
-    mesh_renderer_.draw(*mesh, p);
+    composition_.present(scene_params_);
   }
-}
-
-void Viewer::draw_overlay(const ScreenRect& view, float line_scale) {
-  // The overlay is in window units (screen_lines_, built in draw()); the GL viewport is the 3D viewport,
-  // so the projection spans it.
-  glm::mat4 to_clip =
-      glm::ortho(view.x, view.x + std::max(view.w, 1.0f), view.y + std::max(view.h, 1.0f), view.y, -1.0f, 1.0f);
-  line_renderer_.draw(screen_lines_, to_clip, false, std::max(1.5f * line_scale, 1.0f));
+  composition_.shown(quality, still_samples_);
 }
 
 void Viewer::set_flash(const std::string& text) {

@@ -21,7 +21,6 @@
 #include "render/gpu_mesh.h"
 #include "render/line_renderer.h"
 #include "render/mesh_renderer.h"
-#include "render/scene_layer.h"
 #include "trackball/trackball.h"
 #include "ui/panel_context.h"
 #include "ui/panel_state.h"
@@ -29,10 +28,12 @@
 #include "ui/world_segment.h"
 #include "viewer/camera.h"
 #include "viewer/double_click.h"
+#include "viewer/frame_composition.h"
 #include "viewer/frame_quality.h"
 #include "viewer/key_bindings.h"
 #include "viewer/lod_builder.h"
 #include "viewer/model_loader.h"
+#include "viewer/scene_params.h"
 #include "viewer/typing_filter.h"
 
 namespace qv {
@@ -115,12 +116,12 @@ class Viewer {
   CameraView camera_for(const ScreenRect& viewport) const { return frame_camera(bounds_, camera_state_, viewport); }
   // Advances time to t_s (loading, camera, ball, spin, snap, animations, status expiry) without drawing.
   void advance(double t_s);
-  // Draws the current state into the bound framebuffer of framebuffer_size pixels: the scene into its
-  // layer at the frame's quality (unless nothing it shows changed since the last draw), then the layer
-  // over the framebuffer.
+  // Draws the state at the last advance() into the bound framebuffer of framebuffer_size pixels: the draw
+  // parameters computed (scene_params.h), the scene into its layer at the frame's quality unless its key
+  // is the layer's, then the layer over the framebuffer (frame_composition.h). Time does not move here.
   void draw(glm::ivec2 framebuffer_size);
   // --- Interactive and still frames (frame_quality.h) ---
-  // With automatic quality (the window) advance() picks each frame's: interactive while something moves
+  // With automatic quality (the window) draw() picks each frame's: interactive while something moves
   // and the setting is on, else still. Without (headless) the frame draws what set_frame_quality says.
   void set_automatic_quality(bool automatic) { automatic_quality_ = automatic; }
   void set_frame_quality(const FrameQuality& quality) { quality_ = quality; }
@@ -129,7 +130,7 @@ class Viewer {
   void set_still_samples(int samples);
   // Off (a headless picture): a frame without multisampling at full resolution draws straight into the
   // framebuffer instead of through the scene layer. On by default.
-  void set_scene_layers(bool on) { scene_layers_ = on; }
+  void set_scene_layers(bool on) { composition_.set_layers(on); }
   InteractiveQuality& interactive_quality() { return interactive_quality_; }
   // How long the picture must rest before the still frame replaces the interactive one.
   static constexpr double still_delay_s = 0.1;
@@ -140,22 +141,28 @@ class Viewer {
   bool moving_by_itself() const;
   // The picture on screen is an interactive frame, or the still frame's first picture without
   // multisampling, and nothing moves any more: the (antialiased) still frame is due.
-  bool still_frame_due(double t_s) const { return (shown_interactive_ || shown_draft_) && !in_motion(t_s); }
+  bool still_frame_due(double t_s) const {
+    return (composition_.shown_interactive() || composition_.shown_draft()) && !in_motion(t_s);
+  }
   // When the still frame falls due if nothing happens before (< 0: it does not wait on time).
   double still_frame_at_s() const;
   // --- Repainting only what changed ---
   // For the next draw only: the bound framebuffer still holds the last frame (the window's back buffer
   // age is 1), so draw() repaints only the viewport when the scene changed and `damage` (where the
   // panels changed: their layer is laid over again there). Without it every draw repaints everything.
-  void set_framebuffer_kept(bool kept, const std::vector<PixelRect>& damage);
+  void set_framebuffer_kept(bool kept, const std::vector<PixelRect>& damage) {
+    composition_.set_framebuffer_kept(kept, damage);
+  }
   // Where the last draw repainted the framebuffer (disjoint; GL's origin): the panels are laid over
   // exactly these.
-  const std::vector<PixelRect>& repainted() const { return repainted_; }
+  const std::vector<PixelRect>& repainted() const { return composition_.repainted(); }
   // Repaints the whole framebuffer from the scene layer (a screenshot without panels).
-  void repaint_all(glm::ivec2 framebuffer_size);
+  void repaint_all(glm::ivec2 framebuffer_size) { composition_.repaint_all(framebuffer_size); }
   // The last draw drew the scene (false: it showed the layer of the frame before again).
-  bool scene_drawn() const { return scene_drawn_; }
-  long long scene_draws() const { return scene_draws_; }
+  bool scene_drawn() const { return composition_.scene_drawn(); }
+  long long scene_draws() const { return composition_.scene_draws(); }
+  // The last frame's scene draw parameters (scene_params.h).
+  const SceneDrawParams& scene_params() const { return scene_params_; }
   // Simplified levels for interaction: built on a worker after set_model when set_builds_levels(true)
   // (the window; headless stills need none); wait_for_levels() blocks until they are there.
   void set_builds_levels(bool builds) { builds_levels_ = builds; }
@@ -222,12 +229,16 @@ class Viewer {
 
  private:
   void apply_model_result(Expected<LoadedModel> result, const std::string& path);
+  // The camera and the ball for the viewport as it is now (advance, and draw after the panels placed it).
+  void update_view_geometry();
   void update_trackball_geometry(const ScreenRect& viewport);
-  void draw_overlay(const ScreenRect& viewport, float line_scale);
-  void draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const MeshDrawParams& params, float line_scale,
-                  bool into_layer);
+  // The quality the window's frame draws (automatic quality): decided from the picture on screen.
+  FrameQuality automatic_frame_quality(double t_s) const;
+  SceneState scene_state(glm::ivec2 framebuffer_size, const FrameQuality& quality) const;
+  // Draws scene_params_ into the layer or straight into the bound framebuffer (viewer_scene.cpp).
+  void draw_scene(bool into_layer);
+  const GpuMesh* ring_mesh(const glm::vec4& color);
   void apply_levels(InteractionMesh prepared);
-  void draw_rings(const MeshDrawParams& base);
   void set_flash(const std::string& text);
   void handle_key(const InputEvent& key, bool pointer_over_panel, bool text_field_active);
   void perform_due_keys(double t_s);                   // the held text keys whose time came (typing_filter.h)
@@ -254,26 +265,15 @@ class Viewer {
   bool builds_levels_ = false;
   std::vector<std::size_t> level_triangles_;
   std::string levels_note_;
-  SceneLayer scene_layer_;
-  bool framebuffer_kept_ = false;
-  bool scene_layers_ = true;
-  std::vector<PixelRect> damage_, repainted_;
-  glm::ivec2 repainted_size_{0};
-  PixelRect repainted_view_;
-  std::uint64_t scene_key_ = 0;
-  bool scene_drawn_ = false;
-  long long scene_draws_ = 0;
+  FrameComposition composition_;
+  SceneDrawParams scene_params_;  // the last frame's, kept so a steady frame allocates nothing
   FrameQuality quality_;
   InteractiveQuality interactive_quality_;
   int still_samples_ = 0;
   bool automatic_quality_ = false;
-  bool shown_interactive_ = false;  // the last frame drawn was an interactive one
-  bool shown_draft_ = false;        // the last frame was the still frame's first picture, not antialiased
-  bool shown_reduced_ = false;      // the last frame drew less than the full picture (level, samples, scale)
-  double last_motion_s_ = -1e9;     // the last drag, pan or zoom change
+  double last_motion_s_ = -1e9;  // the last drag, pan or zoom change
   LineBatch world_lines_;
-  LineBatch axis_lines_;
-  LineBatch screen_lines_;
+  LineBatch screen_lines_;  // the trackball overlay, window units
   std::vector<GhostCopy> ghosts_;
   std::vector<SceneRing> rings_;
   // One torus per ring colour, uploaded when the colour first appears (a handful: the axes, lock, white).
