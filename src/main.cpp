@@ -92,7 +92,10 @@ int run_window(int argc, char** argv) {
     session.poll_begins();
     for (const qv::InputEvent& event : window->wait_events(session.wait_timeout_s())) session.handle(event);
     session.poll_returned();
-    if (!session.needs_frame()) continue;
+    if (!session.needs_frame()) {
+      session.draw_still_pieces();  // one piece of a still frame in progress, then the next poll
+      continue;
+    }
     session.run_panels();
     session.draw_view();          // the 3D view at the time needs_frame() advanced to
     session.after_view();         // a screenshot without the panels is taken here

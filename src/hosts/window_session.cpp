@@ -49,6 +49,7 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
   // the simplified levels the interactive frames use are built once the model is shown.
   viewer_.set_automatic_quality(true);
   viewer_.set_still_samples(kWindowStillSamples);
+  viewer_.set_still_in_pieces(true);
   viewer_.set_builds_levels(true);
   viewer_.settings().interactive_frames = options_.interactive_frames;
   viewer_.panel_state().model.default_output_folder = default_pictures_folder(process_environment());
@@ -60,7 +61,7 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
 double WindowSession::wait_timeout_s() const {
   // Idle: sleep in the event wait until input arrives (no redraw, no CPU); the timeout lets a status
   // message expire and --exit-after fire.
-  if (viewer_.needs_redraw() || ui_involved_ || trailing_frame_) return 0.0;
+  if (viewer_.needs_redraw() || ui_involved_ || trailing_frame_ || viewer_.still_in_progress()) return 0.0;
   // Held still mid-drag: wake when the still frame falls due.
   const double now = window_.time_s();
   if (viewer_.still_frame_due(now)) return 0.0;
@@ -125,6 +126,10 @@ void WindowSession::run_panels() {
   recorder_.record_view({view.x, view.y, view.w, view.h}, viewer_.view_tilt(), now);
 }
 
+void WindowSession::draw_still_pieces() {
+  if (viewer_.still_in_progress()) viewer_.draw_still_pieces(FrameComposition::piece_target_ms);
+}
+
 void WindowSession::draw_view() { viewer_.draw(window_.framebuffer_size()); }
 
 void WindowSession::after_view() {
@@ -168,8 +173,10 @@ void WindowSession::end_frame() {
       viewer_.interactive_quality().report_interactive(frame_ms);
       motion_since_still_ = true;
     } else {
-      stats_.still.add(frame_ms);
-      viewer_.interactive_quality().report_still(frame_ms);
+      // A still frame finished in pieces between frames took their time as well.
+      const double still_ms = frame_ms + viewer_.frame_composition().shown_pieces_ms();
+      stats_.still.add(still_ms);
+      viewer_.interactive_quality().report_still(still_ms);
       if (viewer_.in_motion(frame_start_s_)) {
         motion_since_still_ = true;  // interactive frames are off: still frames while it moves
       } else {
@@ -177,8 +184,9 @@ void WindowSession::end_frame() {
         motion_since_still_ = false;
       }
     }
-  } else if (!viewer_.frame_quality().interactive && motion_since_still_) {
-    // The interactive picture already was the still one (a small model): it counts as shown now.
+  } else if (!viewer_.frame_quality().interactive && motion_since_still_ && !viewer_.still_in_progress()) {
+    // The interactive picture already was the still one (a small model): it counts as shown now (a still
+    // frame in pieces counts when the frame that shows it is drawn, above).
     if (motion_end_s >= 0.0) stats_.still_after_input.add((end_s - motion_end_s) * 1000.0);
     motion_since_still_ = false;
   }

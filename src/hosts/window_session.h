@@ -51,6 +51,9 @@ class WindowSession {
   void poll_returned() { input_waits_.poll_returned(window_.time_s()); }
   // One event, from the window or from the panels: recorded, then handled by the viewer.
   void handle(const InputEvent& event);
+  // A turn that draws no frame: the still frame in progress goes on for one piece's time (its pieces lie
+  // between event polls, so no input waits behind it; Viewer::draw_still_pieces).
+  void draw_still_pieces();
   // Whether this turn draws a frame (something changed, the still frame is due, or it is time to quit).
   bool needs_frame();
   // The panels' UI pass, before the 3D frame, so what they change shows in this frame. A typed

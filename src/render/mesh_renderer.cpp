@@ -89,8 +89,15 @@ Expected<void> MeshRenderer::init() {
   return {};
 }
 
-void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params, int level) const {
-  if (mesh.empty()) return;
+std::size_t MeshRenderer::index_count(const GpuMesh& mesh, int level) {
+  std::size_t n = 0;
+  if (!mesh.empty())
+    for (const GpuSubmesh& sub : mesh.submeshes(level)) n += static_cast<std::size_t>(sub.index_count);
+  return n;
+}
+
+void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params, int level, IndexRange range) const {
+  if (mesh.empty() || range.count == 0) return;
   ++draw_serial_;
   // The program for a submesh, with this draw's parameters set once per program.
   auto use = [&](const GpuSubmesh& sub) -> const Program& {
@@ -109,14 +116,28 @@ void MeshRenderer::draw(const GpuMesh& mesh, const MeshDrawParams& params, int l
   glCullFace(GL_BACK);
   if (mesh.has_points()) glEnable(GL_PROGRAM_POINT_SIZE);
   glBindVertexArray(mesh.vertex_array(level));
+  // The part of `range` in each submesh, in drawing order; both ends cut down to whole primitives, so the
+  // next range starts where this one ended.
+  const std::size_t range_end =
+      range.count > ~std::size_t(0) - range.first ? ~std::size_t(0) : range.first + range.count;
+  const std::size_t index_bytes = mesh.index_type() == GL_UNSIGNED_INT     ? 4
+                                  : mesh.index_type() == GL_UNSIGNED_SHORT ? 2
+                                                                           : 1;
+  std::size_t start = 0;  // the submesh's first index in the draw's order
   auto draw_submesh = [&](const GpuSubmesh& sub) {
+    const std::size_t n = static_cast<std::size_t>(sub.index_count);
+    const std::size_t per = sub.mode == GL_TRIANGLES ? 3 : sub.mode == GL_LINES ? 2 : 1;
+    const auto local = [&](std::size_t at) { return at <= start ? 0 : at >= start + n ? n : (at - start) / per * per; };
+    const std::size_t begin = local(range.first), end = local(range_end);
+    start += n;
+    if (end <= begin) return;
     if (sub.double_sided)
       glDisable(GL_CULL_FACE);
     else
       glEnable(GL_CULL_FACE);
     use(sub).material.apply(sub);
-    glDrawElements(sub.mode, static_cast<GLsizei>(sub.index_count), mesh.index_type(),
-                   reinterpret_cast<const void*>(sub.index_byte_offset));
+    glDrawElements(sub.mode, static_cast<GLsizei>(end - begin), mesh.index_type(),
+                   reinterpret_cast<const void*>(sub.index_byte_offset + begin * index_bytes));
   };
   blend_order_.clear();
   const std::vector<GpuSubmesh>& subs = mesh.submeshes(level);

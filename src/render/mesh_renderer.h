@@ -35,6 +35,14 @@ struct MeshDrawParams {
   glm::mat3 rig_to_world{1.0f};  // the camera's axes in world (the rig and environment turn with it)
 };
 
+// A part of a draw: the indices [first, first + count) of the draw's own order (OPAQUE and MASK submeshes
+// in order, then BLEND ones far to near), cut at whole primitives, so consecutive ranges draw the whole
+// mesh exactly once (a still frame drawn in pieces).
+struct IndexRange {
+  std::size_t first = 0;
+  std::size_t count = static_cast<std::size_t>(-1);
+};
+
 class MeshRenderer {
  public:
   Expected<void> init();
@@ -42,7 +50,9 @@ class MeshRenderer {
   // OPAQUE and MASK submeshes first, then BLEND ones far to near by their centres, blended over them
   // without writing depth.
   // `level` > 0 draws a simplified level of the mesh (GpuMesh::add_level), the coarsest past the last.
-  void draw(const GpuMesh& mesh, const MeshDrawParams& params, int level = 0) const;
+  void draw(const GpuMesh& mesh, const MeshDrawParams& params, int level = 0, IndexRange range = {}) const;
+  // The indices a whole draw of `level` covers (the end of its last IndexRange).
+  static std::size_t index_count(const GpuMesh& mesh, int level = 0);
   // The program with every feature a uniform (mesh.frag without QV_VARIANT), built when first asked for:
   // nothing draws with it unless a variant fails to build.
   const ShaderProgram& program() const { return general().program; }

@@ -69,6 +69,18 @@ void SceneLayer::end() {
   check_gl_errors("after drawing the scene layer");
 }
 
+void SceneLayer::suspend() {
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previous_draw_fbo_));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous_read_fbo_));
+}
+
+void SceneLayer::resume() {
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_draw_fbo_);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous_read_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_.get() : layer_fbo_.get());
+}
+
 void SceneLayer::present(glm::ivec2 output_size, const PixelRect& region) const {
   if (!valid_ || output_size.x <= 0 || output_size.y <= 0 || region.w <= 0 || region.h <= 0) return;
   GLint read_fbo = 0;

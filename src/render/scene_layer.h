@@ -19,6 +19,10 @@ class SceneLayer {
   void begin(glm::ivec2 size, int samples);
   // Resolves the multisampled drawing into the layer and binds the framebuffer that was bound before begin.
   void end();
+  // A drawing in pieces (a still frame between event polls): suspend() binds the framebuffer bound before
+  // begin, leaving the drawing unresolved and the layer invalid; resume() binds the drawing again as it was.
+  void suspend();
+  void resume();
   // Copies the part of the layer that lands on `region` of the bound framebuffer of output_size pixels
   // (the layer spans the whole framebuffer; scissor off), stretched with linear filtering when the layer
   // is smaller. Does nothing before the first begin/end.

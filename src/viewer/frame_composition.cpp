@@ -1,5 +1,8 @@
 #include "viewer/frame_composition.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/pixel_rects.h"
 
 namespace qv {
@@ -10,7 +13,10 @@ void FrameComposition::set_framebuffer_kept(bool kept, const std::vector<PixelRe
 }
 
 void FrameComposition::begin_frame() {
-  scene_drawn_ = false;
+  // A still frame finished in pieces since the last frame is this frame's new scene.
+  scene_drawn_ = finished_still_;
+  shown_pieces_ms_ = finished_still_ ? finished_ms_ : 0.0;
+  finished_still_ = false;
   repainted_.clear();
 }
 
@@ -27,7 +33,7 @@ void FrameComposition::drew_into_layer(std::uint64_t key) {
 void FrameComposition::drew_direct(glm::ivec2 framebuffer_size) {
   // One frame has nothing to show again, and llvmpipe compiles the layer's copy shader anew in every
   // process (~30 ms): the layer is not kept.
-  layer_.invalidate();
+  scene_layers_[front_].invalidate();
   scene_drawn_ = true;
   ++scene_draws_;
   repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
@@ -47,11 +53,71 @@ void FrameComposition::present(const SceneDrawParams& params) {
     repainted_.insert(repainted_.end(), damage_.begin(), damage_.end());
     merge_rects(repainted_);
   }
-  for (const PixelRect& r : repainted_) layer_.present(size, r);
+  for (const PixelRect& r : repainted_) scene_layers_[front_].present(size, r);
   repainted_size_ = size;
   repainted_view_ = view_out;
   framebuffer_kept_ = false;
   damage_.clear();
+}
+
+void FrameComposition::start_still(std::uint64_t key, std::size_t indices, const FrameQuality& quality) {
+  pending_ = true;
+  still_key_ = key;
+  still_quality_ = quality;
+  still_indices_ = indices;
+  still_next_ = 0;
+  still_ms_ = 0.0;
+  begun_ = resolved_ = false;
+}
+
+FrameComposition::StillStep FrameComposition::next_step() const {
+  if (!begun_) return StillStep::clear;
+  return still_next_ < still_indices_ ? StillStep::draw : StillStep::resolve;
+}
+
+IndexRange FrameComposition::next_piece() const {
+  // Before any piece is measured: a small first piece (30k indices: a few ms on llvmpipe at 1280x720).
+  constexpr std::size_t kFirstPiece = 30000, kMinPiece = 3000;
+  const double ms_per_index = ms_per_index_[still_quality_.samples > 1 ? 1 : 0];
+  std::size_t count = fixed_piece_ > 0     ? fixed_piece_
+                      : ms_per_index > 0.0 ? static_cast<std::size_t>(piece_target_ms / ms_per_index)
+                                           : kFirstPiece;
+  if (fixed_piece_ == 0) count = std::max(count, kMinPiece);
+  return {still_next_, std::min(count, still_indices_ - still_next_)};
+}
+
+void FrameComposition::step_done(StillStep step, double ms, const IndexRange& piece) {
+  still_ms_ += ms;
+  ++pieces_drawn_;
+  if (step == StillStep::clear) begun_ = true;
+  if (step == StillStep::resolve) resolved_ = true;
+  if (step != StillStep::draw) return;
+  still_next_ = piece.first + piece.count;
+  // A cautious estimate: a slower piece counts at once, a faster one only slowly (ranges of the mesh
+  // differ in cost, back faces are culled cheaply, and a loaded machine stretches any of them).
+  if (piece.count >= 3000 && ms > 0.0) {
+    double& rate = ms_per_index_[still_quality_.samples > 1 ? 1 : 0];
+    const double measured = ms / static_cast<double>(piece.count);
+    rate = rate > 0.0 ? std::max(measured, 0.8 * rate) : measured;
+  }
+}
+
+void FrameComposition::finish_still(bool during_frame) {
+  front_ = 1 - front_;
+  layer_key_ = still_key_;
+  pending_ = false;
+  finished_ms_ = still_ms_;
+  if (during_frame)
+    scene_drawn_ = true;
+  else
+    finished_still_ = true;
+  ++scene_draws_;
+}
+
+void FrameComposition::abandon_still() {
+  if (!pending_) return;
+  pending_ = false;
+  ++stills_abandoned_;
 }
 
 void FrameComposition::shown(const FrameQuality& quality, int still_samples) {
@@ -62,7 +128,7 @@ void FrameComposition::shown(const FrameQuality& quality, int still_samples) {
 
 void FrameComposition::repaint_all(glm::ivec2 framebuffer_size) {
   repainted_.assign(1, PixelRect{0, 0, framebuffer_size.x, framebuffer_size.y});
-  layer_.present(framebuffer_size, repainted_.front());
+  scene_layers_[front_].present(framebuffer_size, repainted_.front());
 }
 
 }  // namespace qv

@@ -3,9 +3,13 @@
 // (scene_key.h); the framebuffer is repainted everywhere, or, when it kept the last frame (the window's
 // back buffer age is 1), only in the viewport if the scene changed and where the panels changed (their
 // damage). It also remembers the quality of the picture on screen, which decides the next still frame.
-// Pixel rectangles: framebuffer pixels, GL's origin (bottom-left).
+// The window's still frame may be drawn in pieces between event polls (a range of the mesh's indices each,
+// sized to take piece_target_ms) into a second layer, shown only when complete and abandoned when input
+// changes the scene: no input waits behind it. Pixel rectangles: framebuffer pixels, GL's origin
+// (bottom-left).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -30,8 +34,8 @@ class FrameComposition {
   // Whether this frame draws straight into the framebuffer (no layer: nothing to show again).
   bool draws_direct(const SceneDrawParams& params) const;
   // Whether the layer already holds the scene of `key`.
-  bool layer_holds(std::uint64_t key) const { return layer_.valid() && key == layer_key_; }
-  SceneLayer& layer() { return layer_; }
+  bool layer_holds(std::uint64_t key) const { return scene_layers_[front_].valid() && key == layer_key_; }
+  SceneLayer& layer() { return scene_layers_[front_]; }
   // The scene was drawn: into the layer (with its key), or straight over the whole framebuffer.
   void drew_into_layer(std::uint64_t key);
   void drew_direct(glm::ivec2 framebuffer_size);
@@ -39,6 +43,38 @@ class FrameComposition {
   void present(const SceneDrawParams& params);
   // The quality of the picture now on screen (a layer shown again has the picture this quality draws).
   void shown(const FrameQuality& quality, int still_samples);
+
+  // --- A still frame in pieces ---
+  // A piece's drawing time aimed at: under a 60 Hz frame with the event poll and the swap beside it.
+  static constexpr double piece_target_ms = 6.0;
+  // Starts drawing the scene of `key` (`indices` in all) into the second layer; the shown one stays.
+  void start_still(std::uint64_t key, std::size_t indices, const FrameQuality& quality);
+  bool still_pending() const { return pending_; }
+  std::uint64_t still_key() const { return still_key_; }
+  const FrameQuality& still_quality() const { return still_quality_; }
+  SceneLayer& still_layer() { return scene_layers_[1 - front_]; }
+  // Its steps, each a piece of its own: the layer cleared, ranges of the indices drawn, the layer resolved
+  // (multisampling's fixed costs are as long as a piece of the mesh, or longer).
+  enum class StillStep { clear, draw, resolve };
+  StillStep next_step() const;
+  // The next range to draw: [first, first + count) of the indices, sized from the pieces measured so far.
+  IndexRange next_piece() const;
+  // A step done in `ms` (its GL work finished); for a draw step, the range it drew.
+  void step_done(StillStep step, double ms, const IndexRange& drawn = {0, 0});
+  bool still_complete() const { return pending_ && resolved_; }
+  // The completed still frame becomes the shown layer: this frame's present() shows it when it finished
+  // during a frame, else the next frame's.
+  void finish_still(bool during_frame);
+  void abandon_still();
+  // Tests: every piece this many indices and one piece per call of Viewer::draw_still_pieces, whatever
+  // the time (0: sized by time).
+  void set_piece_indices(std::size_t indices) { fixed_piece_ = indices; }
+  bool fixed_pieces() const { return fixed_piece_ > 0; }
+  long long pieces_drawn() const { return pieces_drawn_; }
+  long long stills_abandoned() const { return stills_abandoned_; }
+  // The drawing time of the still frame this frame shows when it was finished in pieces between frames
+  // (their sum; 0 otherwise), for the frame-time report.
+  double shown_pieces_ms() const { return shown_pieces_ms_; }
 
   // --- What the last frame did ---
   // Where it repainted the framebuffer (disjoint): the panels are laid over exactly these.
@@ -54,8 +90,20 @@ class FrameComposition {
   bool shown_reduced() const { return shown_reduced_; }
 
  private:
-  SceneLayer layer_;
+  SceneLayer scene_layers_[2];
+  int front_ = 0;  // the layer shown; the other one takes a still frame drawn in pieces
   std::uint64_t layer_key_ = 0;
+  bool pending_ = false;
+  bool finished_still_ = false;  // finished since the last frame: the next one shows it
+  std::uint64_t still_key_ = 0;
+  FrameQuality still_quality_;
+  std::size_t still_indices_ = 0, still_next_ = 0;
+  bool begun_ = false, resolved_ = false;
+  double still_ms_ = 0.0, shown_pieces_ms_ = 0.0, finished_ms_ = 0.0;
+  // Measured drawing speed, per multisampled or not (about 3x apart on a software renderer).
+  double ms_per_index_[2] = {0.0, 0.0};
+  std::size_t fixed_piece_ = 0;
+  long long pieces_drawn_ = 0, stills_abandoned_ = 0;
   bool layers_ = true;
   bool framebuffer_kept_ = false;
   std::vector<PixelRect> damage_, repainted_;

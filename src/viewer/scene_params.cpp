@@ -39,7 +39,8 @@ bool ring_params(const MeshDrawParams& model, const SceneRing& ring, const Scene
   p.pivot = glm::vec3(0.0f);
   p.axis_rotation = kIdentity;
   p.axis_as_matrix = false;
-  p.view = s.camera.view * glm::translate(glm::mat4(1.0f), ring.center) * glm::scale(glm::mat4(1.0f), glm::vec3(ring.radius));
+  p.view = s.camera.view * glm::translate(glm::mat4(1.0f), ring.center) *
+           glm::scale(glm::mat4(1.0f), glm::vec3(ring.radius));
   p.eye_world = s.camera.eye;
   p.light_dir_world = glm::conjugate(s.tilt) * light_from_camera();
   p.pbr = false;

@@ -39,10 +39,10 @@ struct SceneDrawParams {
   glm::ivec2 framebuffer_size{0};
   glm::ivec2 layer_size{0};  // the scene's layer: the framebuffer scaled by `scale`
   glm::ivec2 window_size{0};
-  ScreenRect view;          // the 3D viewport, window units
-  PixelRect view_px;        // the viewport in the layer's pixels
+  ScreenRect view;           // the 3D viewport, window units
+  PixelRect view_px;         // the viewport in the layer's pixels
   PixelRect view_on_screen;  // the viewport in the framebuffer's pixels: what a changed scene repaints
-  int lod_level = 0;        // frame_quality.h
+  int lod_level = 0;         // frame_quality.h
   int samples = 0;
   float scale = 1.0f;             // clamped to [InteractiveQuality::kMinScale, 1]
   long long mesh_generation = 0;  // counts uploads and added levels
@@ -51,7 +51,7 @@ struct SceneDrawParams {
   MeshDrawParams model;
   std::vector<MeshDrawParams> ghosts;
   std::vector<RingDraw> rings;
-  LineBatch axis_lines;  // the arbitrary axis, in the model's frame: drawn with model.projection * model.view
+  LineBatch axis_lines;           // the arbitrary axis, in the model's frame: drawn with model.projection * model.view
   glm::mat4 world_to_clip{1.0f};  // the camera's, for the panels' world lines
   LineBatch world_lines;
   glm::mat4 overlay_to_clip{1.0f};  // window units over the viewport
@@ -77,8 +77,8 @@ struct SceneState {
   glm::vec3 pivot{0.0f};                          // the rotation centre, world units
   float model_radius = 1.0f;                      // the bounding sphere's, world units
   CameraView camera;
-  glm::quat tilt{1.0f, 0.0f, 0.0f, 0.0f};         // CameraState::tilt
-  std::optional<glm::quat> file_camera_rotation;  // the file camera looked through (its node's), or none
+  glm::quat tilt{1.0f, 0.0f, 0.0f, 0.0f};           // CameraState::tilt
+  std::optional<glm::quat> file_camera_rotation;    // the file camera looked through (its node's), or none
   glm::quat axis_rotation{1.0f, 0.0f, 0.0f, 0.0f};  // the arbitrary-axis turn (Viewer::axis_demo_rotation)
   const std::vector<GhostCopy>* ghosts = nullptr;
   const std::vector<SceneRing>* rings = nullptr;

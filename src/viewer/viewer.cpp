@@ -198,6 +198,8 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
     }
   }
   const bool changed = dirty_;
+  // Input that changes the picture ends a still frame in progress: the next frame draws the new state.
+  if (changed) composition_.abandon_still();
   // A change by the pointer or the wheel keeps the frames interactive for still_delay_s; a release ends
   // the motion at once (a flick's spin keeps it going by itself).
   if (changed && (e.type == T::move || e.type == T::scroll) &&
@@ -415,13 +417,22 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
     composition_.drew_direct(framebuffer_size);
   } else {
     const std::uint64_t key = scene_key(scene_params_);
+    if (composition_.still_pending() && composition_.still_key() != key) composition_.abandon_still();
     if (pick_pending_ || !composition_.layer_holds(key)) {
-      draw_scene(true);
-      composition_.drew_into_layer(key);
+      if (still_in_pieces_ && !pick_pending_ && !quality.interactive) {
+        // The still frame between event polls: begun here, finished by draw_still_pieces() (at once if it
+        // is quick); until then the layer shows the picture before.
+        if (!composition_.still_pending()) composition_.start_still(key, still_index_count(), quality);
+        draw_still_pieces(FrameComposition::piece_target_ms, true);
+      } else {
+        draw_scene(true);
+        composition_.drew_into_layer(key);
+      }
     }
     composition_.present(scene_params_);
   }
-  composition_.shown(quality, still_samples_);
+  // The picture on screen changes only when a still frame in pieces is complete.
+  if (!composition_.still_pending()) composition_.shown(quality, still_samples_);
 }
 
 void Viewer::set_flash(const std::string& text) {

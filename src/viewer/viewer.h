@@ -141,9 +141,21 @@ class Viewer {
   bool moving_by_itself() const;
   // The picture on screen is an interactive frame, or the still frame's first picture without
   // multisampling, and nothing moves any more: the (antialiased) still frame is due.
+  // Not while a still frame is drawn in pieces: draw_still_pieces() goes on with it.
   bool still_frame_due(double t_s) const {
-    return (composition_.shown_interactive() || composition_.shown_draft()) && !in_motion(t_s);
+    return (composition_.shown_interactive() || composition_.shown_draft()) && !in_motion(t_s) &&
+           !composition_.still_pending();
   }
+  // --- The still frame in pieces (the window; frame_composition.h) ---
+  // On: a still frame is drawn in pieces of about FrameComposition::piece_target_ms between event polls,
+  // shown when complete, abandoned when input changes the picture (handle) or the scene's key changes.
+  void set_still_in_pieces(bool on) { still_in_pieces_ = on; }
+  bool still_in_progress() const { return composition_.still_pending(); }
+  // Draws pieces of the still frame in progress until budget_ms have passed (at least one); when it is
+  // complete the picture is stale and the next frame shows it. during_frame: inside draw().
+  void draw_still_pieces(double budget_ms, bool during_frame = false);
+  FrameComposition& frame_composition() { return composition_; }
+  const FrameComposition& frame_composition() const { return composition_; }
   // When the still frame falls due if nothing happens before (< 0: it does not wait on time).
   double still_frame_at_s() const;
   // --- Repainting only what changed ---
@@ -237,6 +249,10 @@ class Viewer {
   SceneState scene_state(glm::ivec2 framebuffer_size, const FrameQuality& quality) const;
   // Draws scene_params_ into the layer or straight into the bound framebuffer (viewer_scene.cpp).
   void draw_scene(bool into_layer);
+  // The part `range` of the pieces' order (viewer_scene.cpp) into the bound framebuffer, its region set.
+  void draw_scene_content(const IndexRange& range);
+  // The indices a still frame's pieces cover: the model's and each ghost's, and one for the rest.
+  std::size_t still_index_count() const;
   const GpuMesh* ring_mesh(const glm::vec4& color);
   void apply_levels(InteractionMesh prepared);
   void set_flash(const std::string& text);
@@ -271,6 +287,7 @@ class Viewer {
   InteractiveQuality interactive_quality_;
   int still_samples_ = 0;
   bool automatic_quality_ = false;
+  bool still_in_pieces_ = false;
   double last_motion_s_ = -1e9;  // the last drag, pan or zoom change
   LineBatch world_lines_;
   LineBatch screen_lines_;  // the trackball overlay, window units

@@ -8,7 +8,11 @@
 //   - the window's still frame (multisampled offscreen, resolved) is the headless picture, antialiased;
 //   - after interactive frames without multisampling the still frame comes in two: the full mesh at full
 //     resolution without multisampling first, then the antialiased still frame, the same picture as one
-//     drawn at rest.
+//     drawn at rest;
+//   - the window's still frame drawn in pieces between event polls (through the same Viewer::handle and
+//     frame the window and a replay use): finished, it is the still frame drawn whole, to the bit; until
+//     then the picture before stays on screen, never a partial one; input that changes the picture
+//     abandons it, no piece drawn after. Pieces of a fixed size, one per call: nothing depends on time.
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -83,6 +87,15 @@ class FrameLayers : public ::testing::Test {
     viewer_.frame(t, kSize, kSize);
     if (ui) ui->draw(viewer_.repainted());
   }
+  // The pieces until the still frame in progress is complete, and the frame that shows it.
+  long long finish_still(double t) {
+    const long long before = viewer_.frame_composition().pieces_drawn();
+    while (viewer_.still_in_progress()) viewer_.draw_still_pieces(0.0);
+    const long long pieces = viewer_.frame_composition().pieces_drawn() - before;
+    frame(t, false);
+    return pieces;
+  }
+  static constexpr std::size_t kStillPiece = 60;  // indices: 20 triangles, the aircraft in many pieces
   static constexpr glm::ivec2 kSize{480, 360};
   std::unique_ptr<OsmesaContext> context_;
   Viewer viewer_;
@@ -219,7 +232,7 @@ TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsamp
   }
   t += Viewer::still_delay_s + 0.05;  // held still mid-drag (a release now would fling it into a spin)
   ASSERT_TRUE(viewer_.still_frame_due(t));
-  viewer_.advance(t);  // the window advances once to decide whether to draw, then again in the frame
+  viewer_.advance(t);  // an advance before the frame's own (as a replay does) decides the same
   frame(t, false);
   EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().draft_still());
   EXPECT_TRUE(viewer_.scene_drawn());
@@ -242,6 +255,88 @@ TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsamp
   EXPECT_TRUE(viewer_.scene_drawn());
   EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().still());
   EXPECT_EQ(compare(refined, pixels()).pixels, 0);
+}
+
+TEST_F(FrameLayers, AStillFrameInPiecesFinishedIsTheStillFrameDrawnWholeAndUntilThenThePictureBeforeStays) {
+  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  viewer_.settings().show_panels = false;
+  viewer_.settings().shading = Shading::flat;
+  for (const int samples : {0, 4}) {
+    SCOPED_TRACE(samples);
+    viewer_.set_still_samples(samples);
+    viewer_.set_still_in_pieces(false);
+    viewer_.settings().shading = Shading::pbr;
+    frame(0.0, false);
+    const std::vector<std::uint8_t> pbr_whole = pixels();
+    viewer_.settings().shading = Shading::flat;
+    frame(0.1, false);
+    const std::vector<std::uint8_t> flat = pixels();
+    ASSERT_NE(flat, pbr_whole);
+
+    viewer_.set_still_in_pieces(true);
+    viewer_.frame_composition().set_piece_indices(kStillPiece);
+    viewer_.settings().shading = Shading::pbr;
+    const long long draws = viewer_.scene_draws();
+    frame(0.2, false);  // the first piece
+    ASSERT_TRUE(viewer_.still_in_progress());
+    EXPECT_FALSE(viewer_.scene_drawn());
+    EXPECT_EQ(pixels(), flat) << "a still frame in progress is not shown";
+    frame(0.3, false);  // a frame in between (a hover over a panel) shows the picture before again
+    EXPECT_EQ(pixels(), flat);
+    const long long pieces = finish_still(0.4);
+    EXPECT_GT(pieces, 3);
+    EXPECT_FALSE(viewer_.still_in_progress());
+    EXPECT_TRUE(viewer_.scene_drawn()) << "the frame after the last piece shows the new picture";
+    EXPECT_EQ(viewer_.scene_draws(), draws + 1);
+    EXPECT_EQ(pixels(), pbr_whole) << "the pieces draw the picture the whole still frame draws";
+    frame(0.5, false);
+    EXPECT_FALSE(viewer_.scene_drawn()) << "shown once: the next frame has nothing new";
+    viewer_.settings().shading = Shading::flat;
+    finish_still(0.6);
+  }
+}
+
+TEST_F(FrameLayers, AStillFrameInPiecesIsAbandonedByInputThatChangesThePicture) {
+  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  viewer_.settings().show_panels = false;
+  viewer_.settings().shading = Shading::flat;
+  viewer_.set_still_samples(4);
+  viewer_.set_automatic_quality(true);
+  viewer_.set_still_in_pieces(true);
+  viewer_.frame_composition().set_piece_indices(kStillPiece);
+  frame(0.0, false);
+  finish_still(0.0);
+  // Slow frames step the drag down past multisampling: its frames are interactive ones.
+  for (int i = 0; i < 4; ++i) viewer_.interactive_quality().report_interactive(100.0);
+  double t = 1.0;
+  viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
+  for (int i = 1; i <= 3; ++i) {
+    viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
+    frame(t, false);
+    ASSERT_TRUE(viewer_.frame_quality().interactive);
+  }
+  const std::vector<std::uint8_t> interactive = pixels();
+  t += Viewer::still_delay_s + 0.05;  // held still mid-drag: the still frame is due
+  ASSERT_TRUE(viewer_.still_frame_due(t));
+  frame(t, false);
+  ASSERT_TRUE(viewer_.still_in_progress());
+  EXPECT_FALSE(viewer_.still_frame_due(t)) << "begun: its pieces follow, not another frame";
+  viewer_.draw_still_pieces(0.0);
+  const long long pieces = viewer_.frame_composition().pieces_drawn();
+  const long long abandoned = viewer_.frame_composition().stills_abandoned();
+
+  // The drag moves on before the still frame is complete.
+  EXPECT_TRUE(viewer_.handle(pointer(InputEvent::Type::move, t += 0.01, 300.0f, 200.0f)));
+  EXPECT_FALSE(viewer_.still_in_progress());
+  EXPECT_EQ(viewer_.frame_composition().stills_abandoned(), abandoned + 1);
+  viewer_.draw_still_pieces(0.0);
+  EXPECT_EQ(viewer_.frame_composition().pieces_drawn(), pieces) << "no piece after the input";
+  EXPECT_EQ(pixels(), interactive) << "the abandoned still frame never reached the screen";
+  frame(t, false);
+  EXPECT_TRUE(viewer_.frame_quality().interactive);
+  EXPECT_TRUE(viewer_.scene_drawn());
+  EXPECT_NE(pixels(), interactive) << "the drag's next interactive frame";
+  EXPECT_FALSE(viewer_.still_in_progress());
 }
 
 }  // namespace

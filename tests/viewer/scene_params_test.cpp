@@ -10,8 +10,8 @@
 #include <functional>
 #include <vector>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "render/pixel_rects.h"
 #include "viewer/aggregate_fields.h"
@@ -78,7 +78,8 @@ TEST(SceneParams, OrbitingTheCameraDrawsTheSamePictureWithTheLightTurnedAlong) {
   // The model keeps its own axes; the view carries the turn: every point lands where turning it does.
   EXPECT_EQ(camera.model.orientation, glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
   for (const glm::vec3 v : {glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.3f, -0.7f, 0.2f)})
-    expect_near(through(camera.model.view, turned(camera.model, v)), through(object.model.view, turned(object.model, v)));
+    expect_near(through(camera.model.view, turned(camera.model, v)),
+                through(object.model.view, turned(object.model, v)));
   // The eye seen from the model: turned by -90 degrees about +y, (0, 0, 5) is (-5, 0, 0).
   expect_near(camera.model.eye_world, {-5.0f, 0.0f, 0.0f});
   expect_near(camera.model.light_dir_world, glm::conjugate(s.orientation) * object.model.light_dir_world);
@@ -120,7 +121,7 @@ TEST(SceneParams, FlatShadingReachesTheModelAndRingsAreAlwaysFlat) {
   SceneState s = front_state();
   const std::vector<SceneRing> rings = {
       {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 2.0f, {1.0f, 0.0f, 0.0f, 1.0f}},
-      {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {2.0f, 0.0f, 0.0f}, 1.0f, {0.0f, 1.0f, 0.0f, 1.0f}},  // no plane
+      {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {2.0f, 0.0f, 0.0f}, 1.0f, {0.0f, 1.0f, 0.0f, 1.0f}},   // no plane
       {{0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, 0.0f, {0.0f, 0.0f, 1.0f, 1.0f}}};  // no radius
   s.rings = &rings;
   const SceneDrawParams pbr = compute(s);
@@ -180,7 +181,8 @@ SceneDrawParams busy_params() {
   SceneState s = front_state();
   static const std::vector<GhostCopy> ghosts = {{glm::quat(1.0f, 0.0f, 0.0f, 0.0f), {1.0f, 0.0f, 0.0f}, 0.5f}};
   static const std::vector<SceneRing> rings = {{}};
-  static const LineBatch lines = {{{{0.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f, 1.0f}}, {{1.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f, 1.0f}}}};
+  static const LineBatch lines = {
+      {{{0.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f, 1.0f}}, {{1.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f, 1.0f}}}};
   s.ghosts = &ghosts;
   s.rings = &rings;
   s.world_lines = &lines;
@@ -201,9 +203,13 @@ glm::mat4 nudged(glm::mat4 m) {
 // One per member of MeshDrawParams, in its order: the uniforms of one mesh draw.
 const Mutators<MeshDrawParams>& uniform_mutators() {
   static const Mutators<MeshDrawParams> m = {
-      [](MeshDrawParams& p) { p.orientation = turn_deg(1.0f, {0.0f, 1.0f, 0.0f}); },
+      [](MeshDrawParams& p) {
+        p.orientation = turn_deg(1.0f, {0.0f, 1.0f, 0.0f});
+      },
       [](MeshDrawParams& p) { p.pivot.x += 0.5f; },
-      [](MeshDrawParams& p) { p.axis_rotation = turn_deg(1.0f, {1.0f, 0.0f, 0.0f}); },
+      [](MeshDrawParams& p) {
+        p.axis_rotation = turn_deg(1.0f, {1.0f, 0.0f, 0.0f});
+      },
       [](MeshDrawParams& p) { p.axis_pivot.y += 0.5f; },
       [](MeshDrawParams& p) { p.axis_as_matrix = !p.axis_as_matrix; },
       [](MeshDrawParams& p) { p.axis_matrix = nudged(p.axis_matrix); },
@@ -234,7 +240,9 @@ const Mutators<SceneDrawParams>& scene_mutators() {
       [](SceneDrawParams& p) { p.background.g += 0.1f; },
       [](SceneDrawParams& p) { p.draws_model = !p.draws_model; },
       [](SceneDrawParams& p) { p.model.pbr = !p.model.pbr; },
-      [](SceneDrawParams& p) { p.ghosts[0].orientation = turn_deg(2.0f, {0.0f, 0.0f, 1.0f}); },
+      [](SceneDrawParams& p) {
+        p.ghosts[0].orientation = turn_deg(2.0f, {0.0f, 0.0f, 1.0f});
+      },
       [](SceneDrawParams& p) { p.rings[0].color.r = 0.5f; },
       [](SceneDrawParams& p) { p.axis_lines.vertices[1].position.x += 1.0f; },
       [](SceneDrawParams& p) { p.world_to_clip = nudged(p.world_to_clip); },
