@@ -173,8 +173,6 @@ class Viewer {
   // The last draw drew the scene (false: it showed the layer of the frame before again).
   bool scene_drawn() const { return composition_.scene_drawn(); }
   long long scene_draws() const { return composition_.scene_draws(); }
-  // The last frame's scene draw parameters (scene_params.h).
-  const SceneDrawParams& scene_params() const { return scene_params_; }
   // Simplified levels for interaction: built on a worker after set_model when set_builds_levels(true)
   // (the window; headless stills need none); wait_for_levels() blocks until they are there.
   void set_builds_levels(bool builds) { builds_levels_ = builds; }

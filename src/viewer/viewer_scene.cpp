@@ -100,7 +100,7 @@ void Viewer::draw_still_pieces(double budget_ms, bool during_frame) {
   }
   if (composition_.still_complete()) {
     composition_.finish_still(during_frame);
-    dirty_ = true;  // the next frame shows it (or this one, during a frame)
+    if (!during_frame) dirty_ = true;  // the next frame shows it (during a frame, this one does)
   }
 }
 
