@@ -24,7 +24,26 @@ bool FrameComposition::draws_direct(const SceneDrawParams& params) const {
   return !layers_ && params.samples <= 1 && params.scale == 1.0f;
 }
 
+int FrameComposition::pick_layer(glm::ivec2 size, int samples, int avoid) const {
+  samples = samples > 1 ? samples : 0;
+  int unused = -1, other = -1;
+  for (int i = 0; i < kLayers; ++i) {
+    if (i == avoid || (pending_ && i == still_target_)) continue;
+    const SceneLayer& l = scene_layers_[i];
+    if (l.size() == size && l.samples() == samples) return i;
+    if (l.size() == glm::ivec2(0) && unused < 0) unused = i;
+    if (other < 0) other = i;
+  }
+  return unused >= 0 ? unused : other;
+}
+
+SceneLayer& FrameComposition::layer_to_draw(glm::ivec2 size, int samples) {
+  target_ = pick_layer(size, samples, -1);
+  return scene_layers_[target_];
+}
+
 void FrameComposition::drew_into_layer(std::uint64_t key) {
+  front_ = target_;
   layer_key_ = key;
   scene_drawn_ = true;
   ++scene_draws_;
@@ -60,7 +79,9 @@ void FrameComposition::present(const SceneDrawParams& params) {
   damage_.clear();
 }
 
-void FrameComposition::start_still(std::uint64_t key, std::size_t indices, const FrameQuality& quality) {
+void FrameComposition::start_still(std::uint64_t key, std::size_t indices, const FrameQuality& quality,
+                                   glm::ivec2 layer_size) {
+  still_target_ = pick_layer(layer_size, quality.samples, front_);
   pending_ = true;
   still_key_ = key;
   still_quality_ = quality;
@@ -103,7 +124,7 @@ void FrameComposition::step_done(StillStep step, double ms, const IndexRange& pi
 }
 
 void FrameComposition::finish_still(bool during_frame) {
-  front_ = 1 - front_;
+  front_ = still_target_;
   layer_key_ = still_key_;
   pending_ = false;
   finished_ms_ = still_ms_;

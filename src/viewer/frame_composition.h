@@ -3,10 +3,10 @@
 // (scene_key.h); the framebuffer is repainted everywhere, or, when it kept the last frame (the window's
 // back buffer age is 1), only in the viewport if the scene changed and where the panels changed (their
 // damage). It also remembers the quality of the picture on screen, which decides the next still frame.
-// The window's still frame may be drawn in pieces between event polls (a range of the mesh's indices each,
-// sized to take piece_target_ms) into a second layer, shown only when complete and abandoned when input
-// changes the scene: no input waits behind it. Pixel rectangles: framebuffer pixels, GL's origin
-// (bottom-left).
+// The window's still frame may be drawn in pieces between event polls (a range of the mesh's indices
+// each, sized to take piece_target_ms) into a layer other than the one shown, shown only when complete
+// and abandoned when input changes the scene: no input waits behind it. Pixel rectangles: framebuffer
+// pixels, GL's origin (bottom-left).
 #pragma once
 
 #include <cstddef>
@@ -35,7 +35,12 @@ class FrameComposition {
   bool draws_direct(const SceneDrawParams& params) const;
   // Whether the layer already holds the scene of `key`.
   bool layer_holds(std::uint64_t key) const { return scene_layers_[front_].valid() && key == layer_key_; }
-  SceneLayer& layer() { return scene_layers_[front_]; }
+  // The layer a whole scene of `size` and `samples` is drawn into (drew_into_layer then shows it): one
+  // already allocated so, never the still frame's in progress. Interactive frames, the draft and two
+  // multisampled still frames (the one shown and the next) each keep a layer of their own: reallocating
+  // a multisampled buffer costs as much as drawing into it (fresh memory's page faults; measured 290 ms
+  // at 1280x720 on a loaded 2-core AMD EPYC, where a piece takes 6 ms).
+  SceneLayer& layer_to_draw(glm::ivec2 size, int samples);
   // The scene was drawn: into the layer (with its key), or straight over the whole framebuffer.
   void drew_into_layer(std::uint64_t key);
   void drew_direct(glm::ivec2 framebuffer_size);
@@ -48,11 +53,11 @@ class FrameComposition {
   // A piece's drawing time aimed at: under a 60 Hz frame with the event poll and the swap beside it.
   static constexpr double piece_target_ms = 6.0;
   // Starts drawing the scene of `key` (`indices` in all) into the second layer; the shown one stays.
-  void start_still(std::uint64_t key, std::size_t indices, const FrameQuality& quality);
+  void start_still(std::uint64_t key, std::size_t indices, const FrameQuality& quality, glm::ivec2 layer_size);
   bool still_pending() const { return pending_; }
   std::uint64_t still_key() const { return still_key_; }
   const FrameQuality& still_quality() const { return still_quality_; }
-  SceneLayer& still_layer() { return scene_layers_[1 - front_]; }
+  SceneLayer& still_layer() { return scene_layers_[still_target_]; }
   // Its steps, each a piece of its own: the layer cleared, ranges of the indices drawn, the layer resolved
   // (multisampling's fixed costs are as long as a piece of the mesh, or longer).
   enum class StillStep { clear, draw, resolve };
@@ -90,8 +95,14 @@ class FrameComposition {
   bool shown_reduced() const { return shown_reduced_; }
 
  private:
-  SceneLayer scene_layers_[2];
-  int front_ = 0;  // the layer shown; the other one takes a still frame drawn in pieces
+  // A layer of `size` and `samples` (0 or > 1) that is neither `avoid` nor the still frame's in progress.
+  int pick_layer(glm::ivec2 size, int samples, int avoid) const;
+
+  static constexpr int kLayers = 4;
+  SceneLayer scene_layers_[kLayers];
+  int front_ = 0;         // the layer shown
+  int target_ = 0;        // the layer the current whole draw goes into
+  int still_target_ = 1;  // the layer the still frame in pieces goes into
   std::uint64_t layer_key_ = 0;
   bool pending_ = false;
   bool finished_still_ = false;  // finished since the last frame: the next one shows it

@@ -422,7 +422,8 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
       if (still_in_pieces_ && !pick_pending_ && !quality.interactive) {
         // The still frame between event polls: begun here, finished by draw_still_pieces() (at once if it
         // is quick); until then the layer shows the picture before.
-        if (!composition_.still_pending()) composition_.start_still(key, still_index_count(), quality);
+        if (!composition_.still_pending())
+          composition_.start_still(key, still_index_count(), quality, scene_params_.layer_size);
         draw_still_pieces(FrameComposition::piece_target_ms, true);
       } else {
         draw_scene(true);

@@ -13,11 +13,12 @@ namespace qv {
 
 void Viewer::draw_scene(bool into_layer) {
   const SceneDrawParams& s = scene_params_;
-  if (into_layer) composition_.layer().begin(s.layer_size, s.samples);
+  SceneLayer* layer = into_layer ? &composition_.layer_to_draw(s.layer_size, s.samples) : nullptr;
+  if (layer) layer->begin(s.layer_size, s.samples);
   begin_frame(s.layer_size, s.background);
   if (!s.shows_scene()) {
     pick_pending_ = false;
-    if (into_layer) composition_.layer().end();
+    if (layer) layer->end();
     return;
   }
   set_draw_region(s.view_px);
@@ -29,7 +30,7 @@ void Viewer::draw_scene(bool into_layer) {
   }
   draw_scene_content({model, still_index_count() - model});
   reset_draw_region(s.layer_size);
-  if (into_layer) composition_.layer().end();
+  if (layer) layer->end();
 }
 
 std::size_t Viewer::still_index_count() const {
