@@ -1,7 +1,9 @@
 // window_session.h: the interactive viewer's options and the session main.cpp's recipe drives: it passes each
 // window event to Viewer::handle and each panel command to Viewer::run (recording them when asked), runs
 // the panels, and carries out what the viewer asks of the host (quit, screenshots, recording, the title).
-// Everything here is reachable from tests; main.cpp holds only the order of the steps.
+// It alone paces the frames: how long the loop sleeps, whether a turn draws, and the turn's one
+// Viewer::advance (in needs_frame). Everything here is reachable from tests; main.cpp holds only the order
+// of the steps.
 #pragma once
 
 #include <ostream>
@@ -50,6 +52,9 @@ class WindowSession {
   void poll_returned() { input_waits_.poll_returned(window_.time_s()); }
   // One event, from the window or from the panels: recorded, then handled by the viewer.
   void handle(const InputEvent& event);
+  // A turn that draws no frame: the still frame in progress goes on for one piece's time (its pieces lie
+  // between event polls, so no input waits behind it; Viewer::draw_still_pieces).
+  void draw_still_pieces();
   // Whether this turn draws a frame (something changed, the still frame is due, or it is time to quit).
   bool needs_frame();
   // The panels' UI pass, before the 3D frame, so what they change shows in this frame. A typed
@@ -57,6 +62,9 @@ class WindowSession {
   void run_panels();
   // The frames so far, as STATE.json reports them.
   FrameReport frame_report() const;
+  // The 3D view, into the back buffer. Time advanced once this turn, in needs_frame(): the view is drawn at
+  // that time, after the panels had their say.
+  void draw_view();
   // After the 3D frame, before the panels are drawn over it: what the viewer asks of the host, and a
   // screenshot without panels.
   void after_view();
