@@ -1,6 +1,7 @@
 #include "trackball/motion_history.h"
 
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -10,6 +11,10 @@ void MotionHistory::add(double t_s, const glm::quat& orientation) {
   ring_[head_] = {t_s, orientation};
   head_ = (head_ + 1) % capacity;
   if (count_ < capacity) ++count_;
+}
+
+double MotionHistory::newest_time_s() const {
+  return count_ == 0 ? -std::numeric_limits<double>::infinity() : from_newest(0).t_s;
 }
 
 AngularVelocity MotionHistory::velocity(double t_end_s, double window_s, RotationFrame frame) const {

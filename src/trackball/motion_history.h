@@ -26,6 +26,8 @@ class MotionHistory {
   void clear() { count_ = 0; }
   void add(double t_s, const glm::quat& orientation);
   std::size_t size() const { return count_; }
+  // The newest sample's time; minus infinity when there is none.
+  double newest_time_s() const;
 
   // The mean angular velocity from the oldest sample no older than window_s before t_end_s to the newest
   // sample, divided by the time from that sample to t_end_s (a pause before release slows the result).

@@ -1,5 +1,6 @@
 #include "trackball/spin.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,11 +18,16 @@ double spin_angle_rad(double omega0_rad_s, double half_life_s, double t_s) {
   return omega0_rad_s * half_life_s / std::log(2.0) * -std::expm1(-t_s / half_life_s * std::log(2.0));
 }
 
-double spin_stop_time_s(double omega0_rad_s, double half_life_s) {
+double spin_end_speed_rad_s(double rim_radius_px) {
+  if (!(rim_radius_px > 0.0) || !std::isfinite(rim_radius_px)) return k_spin_stop_rad_s;
+  return std::max(k_spin_stop_rad_s, k_spin_end_rim_px_s / rim_radius_px);
+}
+
+double spin_stop_time_s(double omega0_rad_s, double half_life_s, double stop_rad_s) {
   const double speed = std::fabs(omega0_rad_s);
-  if (speed <= k_spin_stop_rad_s) return 0.0;
+  if (speed <= stop_rad_s) return 0.0;
   if (half_life_s <= 0.0) return std::numeric_limits<double>::infinity();
-  return half_life_s * std::log2(speed / k_spin_stop_rad_s);
+  return half_life_s * std::log2(speed / stop_rad_s);
 }
 
 double spin_total_angle_rad(double omega0_rad_s, double half_life_s) {

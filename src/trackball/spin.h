@@ -8,8 +8,16 @@
 
 namespace qv {
 
-// Below this speed a damped spin is over.
+// Below this speed a damped spin is over, whatever the ball's size.
 constexpr double k_spin_stop_rad_s = 1e-4;
+
+// A spin whose ball rim moves slower than this is over (or, at release, never starts): under a pixel a
+// frame at 60 Hz, motion nobody sees but which keeps the picture in its reduced moving quality.
+constexpr double k_spin_end_rim_px_s = 60.0;
+
+// The speed below which a spin on a ball of rim_radius_px (window units) is over: k_spin_end_rim_px_s over
+// the radius, never below k_spin_stop_rad_s (k_spin_stop_rad_s for a zero or non-finite radius).
+double spin_end_speed_rad_s(double rim_radius_px);
 
 // Speed at time t_s >= 0 after release.
 double spin_speed_rad_s(double omega0_rad_s, double half_life_s, double t_s);
@@ -17,9 +25,9 @@ double spin_speed_rad_s(double omega0_rad_s, double half_life_s, double t_s);
 // Angle turned between release and t_s >= 0 (negative t_s counts as 0).
 double spin_angle_rad(double omega0_rad_s, double half_life_s, double t_s);
 
-// The time after release at which a damped spin falls below k_spin_stop_rad_s; infinity when undamped
-// (half_life_s == 0) with a non-zero speed, 0 when the spin starts below the stop speed.
-double spin_stop_time_s(double omega0_rad_s, double half_life_s);
+// The time after release at which a damped spin falls below stop_rad_s (> 0); infinity when undamped
+// (half_life_s == 0) with a faster speed, 0 when the spin starts at or below the stop speed.
+double spin_stop_time_s(double omega0_rad_s, double half_life_s, double stop_rad_s = k_spin_stop_rad_s);
 
 // The whole angle a damped spin turns, omega0 * h / ln 2 (infinity when undamped and moving).
 double spin_total_angle_rad(double omega0_rad_s, double half_life_s);

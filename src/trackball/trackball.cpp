@@ -217,6 +217,7 @@ bool Trackball::release(glm::vec2 px, double t_s) {
   const bool changed = px != last_px_ ? move(px, t_s) : false;
   const bool turntable = settings_.mode == DragMode::turntable;
   const RotationFrame frame = turntable ? RotationFrame::object : settings_.frame;
+  const bool moved_recently = history_.newest_time_s() >= t_s - flick_recent_s;
   AngularVelocity w = history_.velocity(t_s, spin_window_s, frame);
   if (turntable) {  // the table keeps turning about the up axis; a spin about any other axis would roll
     const glm::vec3 up = up_vector(settings_.up_axis);
@@ -229,8 +230,9 @@ bool Trackball::release(glm::vec2 px, double t_s) {
   end_drag();
 
   const double max_rad_s = radians(settings_.max_spin_deg_s);
-  const double flick_rad_s = std::max(k_spin_stop_rad_s, double(radians(settings_.flick_min_deg_s)));
-  if (settings_.spin && w.speed_rad_s > flick_rad_s && max_rad_s > 0.0) {
+  const double end_rad_s = spin_end_speed_rad_s(std::max(ball_.radius_px.x, ball_.radius_px.y));
+  const double flick_rad_s = std::max(end_rad_s, double(radians(settings_.flick_min_deg_s)));
+  if (settings_.spin && moved_recently && w.speed_rad_s > flick_rad_s && max_rad_s > 0.0) {
     spinning_ = true;
     spin_frame_ = frame;
     // A locked drag spins about its exact axis (the measured one carries rounding).
@@ -239,7 +241,7 @@ bool Trackball::release(glm::vec2 px, double t_s) {
     spin_half_life_s_ = settings_.spin_half_life_s;
     spin_t0_s_ = t_s;
     spin_last_dt_s_ = 0.0;
-    spin_stop_after_s_ = spin_stop_time_s(spin_omega0_rad_s_, spin_half_life_s_);
+    spin_stop_after_s_ = spin_stop_time_s(spin_omega0_rad_s_, spin_half_life_s_, end_rad_s);
     spin_q0_ = q_;
   }
   return changed;

@@ -40,7 +40,10 @@ struct PressOptions {
 
 class Trackball {
  public:
-  // Spin only starts when the pointer moved within this long before release.
+  // A release is a flick only when the pointer moved within this long before it (a person who stops and
+  // then lets go means "stop here")...
+  static constexpr double flick_recent_s = 0.05;
+  // ... and its speed, measured over this long before release, is above settings().flick_min_deg_s.
   static constexpr double spin_window_s = 0.1;
   static constexpr std::size_t max_undo = 256;
 
@@ -66,8 +69,10 @@ class Trackball {
   // axes).
   bool press(glm::vec2 px, PressOptions options, double t_s);
   bool move(glm::vec2 px, double t_s);  // ignored unless dragging (hover)
-  // Ends the drag (one undo step) and, if spin is on and the pointer moved in the last spin_window_s,
-  // starts spinning at the measured angular velocity (clamped to max_spin_deg_s).
+  // Ends the drag (one undo step) and, if spin is on and the release is a flick (the pointer moved in the
+  // last flick_recent_s, the angular speed over spin_window_s is above flick_min_deg_s and moves the ball's
+  // rim at least k_spin_end_rim_px_s), starts spinning at that velocity (clamped to max_spin_deg_s). The
+  // spin ends when its rim speed falls below k_spin_end_rim_px_s (spin.h).
   bool release(glm::vec2 px, double t_s);
   // Esc: during a drag, restores the press orientation bit for bit; otherwise stops spin and snapping.
   bool cancel();

@@ -51,9 +51,11 @@ struct TrackballSettings {
   bool skip_back_transform = false;
 
   // --- Turntable (DragMode::turntable) and inertia ---
-  UpAxis up_axis = UpAxis::y;    // the model's axis that stays vertical on screen (also the upright action's)
-  bool clamp_elevation = true;   // the up axis stops pointing at or away from the viewer (no going over the top)
-  float flick_min_deg_s = 0.0f;  // a release slower than this does not spin; 0 = any motion in the last 0.1 s
+  UpAxis up_axis = UpAxis::y;   // the model's axis that stays vertical on screen (also the upright action's)
+  bool clamp_elevation = true;  // the up axis stops pointing at or away from the viewer (no going over the top)
+  // A release turning slower than this (over the last 0.1 s) does not spin; 0 = any motion in the last
+  // 0.05 s fast enough to be seen (docs/viewer.md: a slow drag turns 10-30 deg/s, a flick 150 and more).
+  float flick_min_deg_s = 90.0f;
 };
 
 // The lecture's (G. Zachmann, "Rotationen", Computer-Graphik I, University of Bremen) trackball: the plain

@@ -19,22 +19,35 @@ bool panels_fit(glm::vec2 window, float scale) {
 
 namespace {
 
-// Stacks one side's panels from `top` down to `bottom`: collapsed ones take their title bar, open ones
-// what they want, but never so much that the panels below lose their title bars; a panel whose contents
-// do not fit scrolls.
-void stack_column(const std::vector<PanelRequest>& panels, PanelSide side, float x, float w, float top, float bottom,
-                  const LayoutMetrics& m, ViewLayout& out) {
+// The least height a panel keeps in its column: its title bar when closed, when open what it wants up to
+// kOpenPanelMinimum.
+float least_height(const PanelRequest& request, const LayoutMetrics& m) {
+  const float s = m.scale > 0.0f ? m.scale : 1.0f;
+  return request.open ? std::clamp(request.wanted_h, m.title_h, kOpenPanelMinimum * s) : m.title_h;
+}
+
+// Stacks a column's panels (one side's, or all when `all_sides`) from `top` down to `bottom`: collapsed
+// ones take their title bar, open ones what they want, but never so much that the panels below lose their
+// least height (or, when even that does not fit, their title bars); a panel whose contents do not fit
+// scrolls.
+void stack_column(const std::vector<PanelRequest>& panels, PanelSide side, bool all_sides, float x, float w, float top,
+                  float bottom, const LayoutMetrics& m, ViewLayout& out) {
   static thread_local std::vector<std::size_t> column;  // kept: a steady frame allocates nothing
   column.clear();
   for (std::size_t i = 0; i < panels.size(); ++i)
-    if (panels[i].side == side) column.push_back(i);
+    if (all_sides || panels[i].side == side) column.push_back(i);
   const float gap = 0.5f * m.margin;
+  float least_total = 0.0f;
+  for (std::size_t i : column) least_total += least_height(panels[i], m) + gap;
+  const bool keep_least = least_total <= bottom - top + gap;
   float y = top;
   for (std::size_t k = 0; k < column.size(); ++k) {
     const PanelRequest& request = panels[column[k]];
     PanelPlace& place = out.panels[column[k]];
-    // Room for the title bars of the panels below this one.
-    float reserved = static_cast<float>(column.size() - 1 - k) * (m.title_h + gap);
+    // Room for the panels below this one.
+    float reserved = 0.0f;
+    for (std::size_t j = k + 1; j < column.size(); ++j)
+      reserved += (keep_least ? least_height(panels[column[j]], m) : m.title_h) + gap;
     float room = std::max(bottom - y - reserved, m.title_h);
     float h = request.open ? std::clamp(request.wanted_h, m.title_h, room) : m.title_h;
     place.rect = {x, y, w, h};
@@ -54,6 +67,7 @@ void layout_view(glm::vec2 window, const LayoutMetrics& m, bool show_panels, con
   out.tabs = {};
   out.status = {};
   out.narrow = false;
+  out.one_column = false;
   out.view_alone = false;
   const float s = m.scale > 0.0f ? m.scale : 1.0f;
   const float width = std::max(window.x, 0.0f), height = std::max(window.y, 0.0f);
@@ -73,8 +87,15 @@ void layout_view(glm::vec2 window, const LayoutMetrics& m, bool show_panels, con
     bool any[2] = {false, false};
     for (const PanelRequest& p : panels) any[p.side == PanelSide::left ? 0 : 1] = true;
     const float w = out.panel_width;
-    stack_column(panels, PanelSide::left, m.margin, w, m.margin, bottom, m, out);
-    stack_column(panels, PanelSide::right, width - m.margin - w, w, m.margin, bottom, m, out);
+    const float column_w = m.margin + w + m.margin;
+    out.one_column = any[0] && any[1] && width - 2.0f * column_w < kViewShareMin * width;
+    if (out.one_column) {
+      stack_column(panels, PanelSide::left, true, m.margin, w, m.margin, bottom, m, out);
+      out.viewport = {column_w, 0.0f, std::max(width - column_w, 0.0f), out.status.y};
+      return;
+    }
+    stack_column(panels, PanelSide::left, false, m.margin, w, m.margin, bottom, m, out);
+    stack_column(panels, PanelSide::right, false, width - m.margin - w, w, m.margin, bottom, m, out);
     float left = any[0] ? m.margin + w + m.margin : 0.0f;
     float right = any[1] ? width - m.margin - w - m.margin : width;
     out.viewport = {left, 0.0f, std::max(right - left, 0.0f), out.status.y};

@@ -1,12 +1,14 @@
 // view_layout.h: how the window is shared between the panels, the status line and the 3D view. Pure
 // geometry, no ImGui: the panels are docked at the window's edges, the status line runs along the bottom,
 // and the 3D viewport is the rectangle they leave (the camera, the trackball's ball, picking and the
-// overlay all use it). Wide windows stack the panels down the left and right edges; below kNarrowBelow
-// (window units over the content scale) they collapse to a strip of titled tabs along the top, one open
-// at a time, docked at the left under the strip. Panels never overlap each other, the view or the status
-// line, and never leave the window: an open panel taller than its room scrolls. A window smaller than
-// kPanelsMinimum (times the content scale) shows the view alone.
-// Window units: origin top-left, y down (HiDPI framebuffer pixels never appear here).
+// overlay all use it). Wide windows stack the panels down the left and right edges while the view keeps
+// at least kViewShareMin of the window's width, else all of them down the left edge (one column); below
+// kNarrowBelow (window units over the content scale) they collapse to a strip of titled tabs along the top,
+// one open at a time, docked at the left under the strip. In a column every open panel keeps at least
+// kOpenPanelMinimum of height (or what it wants, if less) before the panels above it take more. Panels never overlap
+// each other, the view or the status line, and never leave the window: an open panel taller than its room scrolls. A
+// window smaller than kPanelsMinimum (times the content scale) shows the view alone. Window units: origin top-left, y
+// down (HiDPI framebuffer pixels never appear here).
 #pragma once
 
 #include <vector>
@@ -29,6 +31,10 @@ enum class PanelSide { left, right };
 
 // Logical window units (content scale 1); everything scales with LayoutMetrics::scale.
 inline constexpr float kNarrowBelow = 900.0f;
+// Two columns leave the view less than this share of the width below 1187 units (a 340-unit panel on each
+// side): 900-1186 wide then puts every panel in one column at the left (a 544-unit view at 900).
+inline constexpr float kViewShareMin = 0.4f;
+inline constexpr float kOpenPanelMinimum = 160.0f;  // about six rows of widgets
 inline constexpr glm::vec2 kPanelsMinimum{480.0f, 320.0f};
 
 // Sizes the layout needs from the UI toolkit (ImGui's style at the content scale), in window units.
@@ -66,6 +72,7 @@ struct ViewLayout {
   std::vector<PanelPlace> panels;     // one per request
   float panel_width = 0.0f;
   bool narrow = false;
+  bool one_column = false;  // wide, but every panel in the left column (two would squeeze the view)
   bool view_alone = false;  // the window is below the panels' minimum: no panels, no status line
 };
 

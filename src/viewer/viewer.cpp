@@ -343,18 +343,7 @@ void Viewer::advance(double t_s) {
   camera_view_ = active_file_camera() ? file_camera_view(*active_file_camera(), bounds_, view)
                                       : frame_camera(bounds_, camera_state_, view);
   update_trackball_geometry(view);
-  trackball_.update(t_s);
-  // A damped spin whose whole remaining travel moves the ball's rim less than half a pixel is over: the
-  // trackball would turn it on for seconds more, invisibly, and the still frame waits for it.
-  if (trackball_.spinning() && !trackball_.dragging()) {
-    const TrackballSettings& s = trackball_.settings();
-    const double rim_px_s =
-        trackball_.spin_speed_rad_s() * std::max(trackball_.ball().radius_px.x, trackball_.ball().radius_px.y);
-    if (s.spin_half_life_s > 0.0f && rim_px_s * s.spin_half_life_s / std::log(2.0) < 0.5) {
-      trackball_.cancel();  // not dragging: stops the spin, nothing else
-      dirty_ = true;
-    }
-  }
+  trackball_.update(t_s);  // a spin slower than a pixel a frame at the rim ends there (spin.h)
 
   AxisDemoSettings& demo = settings_.axis_demo;
   if (demo.enabled && demo.animate) {

@@ -270,10 +270,51 @@ TEST(Trackball, DampedSpinTurnsItsClosedFormTotal) {
   for (int i = 1; i <= 600; ++i) tb.update(t_release + i / 60.0);
   EXPECT_FALSE(tb.spinning());
   const double total = rotation_angle(at_release, tb.orientation());
-  EXPECT_NEAR(total, 2.0 * 0.25 / std::log(2.0), 2e-3);
-  // Half the coast happens in the first half-life; the spin ends below 1e-4 rad/s, which leaves out a
-  // tail of 1e-4 * 0.25 / ln 2 = 3.6e-5 rad.
-  EXPECT_NEAR(total, 2 * first_half_life - 3.6e-5, 2e-6);
+  // The spin ends when the rim (radius 0.8 * 300 = 240 px) moves slower than 60 px/s, at 0.25 rad/s: the
+  // coast from 2 rad/s down to 0.25 rad/s is (2 - 0.25) * 0.25 / ln 2 = 0.6312 rad.
+  EXPECT_NEAR(total, (2.0 - 0.25) * 0.25 / std::log(2.0), 2e-3);
+  // Half the whole coast (2 * 0.25 / ln 2) happens in the first half-life; the tail left out is
+  // 0.25 * 0.25 / ln 2 = 0.0902 rad.
+  EXPECT_NEAR(total, 2 * first_half_life - 0.25 * 0.25 / std::log(2.0), 2e-6);
+}
+
+// A person's slow drag: 100 px in 1 s, events at 60 Hz, released where the pointer is. At 1280x800 the
+// ball's radius is 320 px, so the drag turns about 18 deg/s, far below the default flick threshold.
+TEST(Trackball, ASlowDragReleasedNormallyStartsNoSpin) {
+  Trackball tb = make({1280, 800});
+  double t = 0.0;
+  tb.press({640, 400}, {}, t);
+  for (int k = 1; k <= 60; ++k) tb.move({640.0f + 100.0f * k / 60.0f, 400}, t += 1.0 / 60.0);
+  tb.release({740, 400}, t + 0.008);
+  EXPECT_FALSE(tb.spinning());
+  EXPECT_DOUBLE_EQ(tb.spin_speed_rad_s(), 0.0);
+}
+
+// A flick: 100 px in 50 ms (about 360 deg/s on the same ball) spins; the same flick held still for 60 ms
+// before release (longer than flick_recent_s) does not.
+TEST(Trackball, AFlickSpinsUnlessThePointerStoppedBeforeRelease) {
+  for (double pause_s : {0.0, 0.06}) {
+    Trackball tb = make({1280, 800});
+    double t = 0.0;
+    tb.press({640, 400}, {}, t);
+    for (int k = 1; k <= 5; ++k) tb.move({640.0f + 20.0f * k, 400}, t += 0.01);
+    tb.release({740, 400}, t + pause_s);
+    EXPECT_EQ(tb.spinning(), pause_s == 0.0) << pause_s;
+  }
+}
+
+// With no flick threshold, a release whose rim speed is below a pixel a frame at 60 Hz starts no spin
+// either: 10 px/s at the rim of a 240 px ball.
+TEST(Trackball, NoSpinSlowerThanAPixelAFrameEvenWithoutAThreshold) {
+  TrackballSettings s;
+  s.flick_min_deg_s = 0.0f;
+  s.surface = ProjectionSurface::sphere;
+  Trackball tb = make({800, 600}, s);
+  flick(tb, 10.0 / 240.0 * 0.01, 0.01, 10);  // 10/240 rad/s
+  EXPECT_FALSE(tb.spinning());
+  Trackball fast = make({800, 600}, s);
+  flick(fast, 0.5 * 0.01, 0.01, 10);  // 0.5 rad/s = 120 px/s at the rim
+  EXPECT_TRUE(fast.spinning());
 }
 
 TEST(Trackball, NoSpinAfterAPauseAndAPressStopsIt) {

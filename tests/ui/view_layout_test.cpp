@@ -76,9 +76,13 @@ TEST(ViewLayout, PanelsAndViewShareEverySizeAndScaleWithoutOverlap) {
         expect_shared_cleanly(l, size);
         EXPECT_EQ(l.narrow, size.x < 900.0f * scale);
         if (!l.narrow) {
-          // Both columns are there and the view lies between them.
+          // The view keeps at least 40 % of the width, between the two columns or right of the one.
+          EXPECT_GE(l.viewport.w, 0.4f * size.x);
           EXPECT_GE(l.viewport.x, l.panels[0].rect.right());
-          EXPECT_LE(l.viewport.right(), l.panels[2].rect.x);
+          if (l.one_column)
+            EXPECT_LE(l.panels[2].rect.right(), l.viewport.x);
+          else
+            EXPECT_LE(l.viewport.right(), l.panels[2].rect.x);
         }
         // A narrow window with a tab open: that panel alone, at the left under the tabs.
         if (l.narrow) {
@@ -94,6 +98,46 @@ TEST(ViewLayout, PanelsAndViewShareEverySizeAndScaleWithoutOverlap) {
       }
     }
   }
+}
+
+// Hand-worked widths: a column is 8 + 340 + 8 = 356 units. Two columns leave 1024 - 712 = 312 (30 %) at
+// 1024 and 188 at 900, so those windows take one column (668 and 544); 1280 keeps two (568, 44 %).
+TEST(ViewLayout, BetweenNarrowAndWideOneColumnKeepsTheViewAtLeastFortyPercent) {
+  struct Case {
+    glm::vec2 size;
+    bool one_column;
+    float view_w;
+  };
+  const Case cases[] = {{{900, 700}, true, 544.0f},
+                        {{1024, 768}, true, 668.0f},
+                        {{1186, 800}, true, 830.0f},
+                        {{1187, 800}, false, 475.0f},
+                        {{1280, 800}, false, 568.0f}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(testing::Message() << c.size.x << "x" << c.size.y);
+    ViewLayout l;
+    layout_view(c.size, metrics(1.0f), true, requests(1.0f, 400.0f), -1, l);
+    EXPECT_FALSE(l.narrow);
+    EXPECT_EQ(l.one_column, c.one_column);
+    EXPECT_FLOAT_EQ(l.viewport.w, c.view_w);
+  }
+}
+
+// Four open panels in a column of 700 - 25 - 8 - 8 = 659 units, the first wanting everything: the last
+// still keeps 160 units, not just its title bar.
+TEST(ViewLayout, AnOpenPanelLowInAColumnKeepsItsLeastHeight) {
+  std::vector<PanelRequest> r(6);
+  for (int i = 0; i < 6; ++i) {
+    r[i].side = i < 2 ? PanelSide::left : PanelSide::right;
+    r[i].open = i >= 2;
+    r[i].wanted_h = i == 2 ? 5000.0f : 600.0f;
+    r[i].tab_w = 60.0f;
+  }
+  ViewLayout l;
+  layout_view({1600, 700}, metrics(1.0f), true, r, -1, l);
+  for (int i = 3; i < 6; ++i) EXPECT_FLOAT_EQ(l.panels[i].rect.h, 160.0f) << i;
+  EXPECT_FLOAT_EQ(l.panels[2].rect.h, 659.0f - 3 * (160.0f + 4.0f) - 0.0f);
+  expect_shared_cleanly(l, {1600, 700});
 }
 
 TEST(ViewLayout, PanelWidthsAndFontsScaleWithTheContentScale) {
