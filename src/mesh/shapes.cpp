@@ -151,13 +151,13 @@ void add_wing(FlatMeshBuilder& builder, int material, float sign, WingEnd root, 
 
 MeshData make_aircraft() {
   std::vector<Material> materials = {make_material(kAircraftMaterialNames[body], {0.85f, 0.85f, 0.85f}),
-                                     make_material(kAircraftMaterialNames[belly], {0.05f, 0.08f, 0.20f}),
+                                     make_material(kAircraftMaterialNames[belly], {0.04f, 0.04f, 0.04f}),
                                      make_material(kAircraftMaterialNames[tail_cap], {0.30f, 0.30f, 0.30f}),
-                                     make_material(kAircraftMaterialNames[nose], {0.80f, 0.03f, 0.03f}),
-                                     make_material(kAircraftMaterialNames[port_wing], {0.80f, 0.03f, 0.03f}),
-                                     make_material(kAircraftMaterialNames[starboard_wing], {0.03f, 0.60f, 0.05f}),
+                                     make_material(kAircraftMaterialNames[nose], {0.60f, 0.02f, 0.45f}),
+                                     make_material(kAircraftMaterialNames[port_wing], {0.60f, 0.02f, 0.45f}),
+                                     make_material(kAircraftMaterialNames[starboard_wing], {0.02f, 0.50f, 0.45f}),
                                      make_material(kAircraftMaterialNames[fin], {0.90f, 0.70f, 0.02f}),
-                                     make_material(kAircraftMaterialNames[canopy], {0.02f, 0.03f, 0.08f}),
+                                     make_material(kAircraftMaterialNames[canopy], {0.015f, 0.015f, 0.03f}),
                                      make_material(kAircraftMaterialNames[tailplane], {0.45f, 0.45f, 0.45f})};
   FlatMeshBuilder builder(materials.size());
 

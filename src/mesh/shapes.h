@@ -15,9 +15,10 @@ namespace qv {
 // The default model: a toy aircraft 2 m long (nose tip at z = +1, tail at z ≈ -1), 2 m wingspan,
 // built from 7 closed, flat-shaded parts (every triangle has its own three vertices, so normals are
 // crisp) whose colours make any view's orientation readable:
-//   fuselage top and sides white, belly dark blue-grey, tail cap grey; nose cone red (+Z, the front);
-//   port wing (+X) red and starboard wing (-X) green, like navigation lights; a tall yellow fin on top
-//   at the rear (+Y, the top); a dark blue canopy on top at the front; grey tailplanes.
+//   fuselage top and sides white, belly charcoal, tail cap grey; nose cone magenta (+Z, the front);
+//   port wing (+X) magenta and starboard wing (-X) turquoise; a tall yellow fin on top at the rear (+Y,
+//   the top); a near-black canopy on top at the front; grey tailplanes. No part is red, green or blue:
+//   those are the axes' colours (x, y, z), and a red or green wing could be taken for an axis.
 // One submesh per material, in the order of kAircraftMaterialNames.
 MeshData make_aircraft();
 

@@ -54,7 +54,8 @@ struct TrackballSettings {
   UpAxis up_axis = UpAxis::y;   // the model's axis that stays vertical on screen (also the upright action's)
   bool clamp_elevation = true;  // the up axis stops pointing at or away from the viewer (no going over the top)
   // A release turning slower than this (over the last 0.1 s) does not spin; 0 = any motion in the last
-  // 0.05 s fast enough to be seen (docs/viewer.md: a slow drag turns 10-30 deg/s, a flick 150 and more).
+  // 0.05 s fast enough to be seen. 90 deg/s: 100 px in 0.25 s on a 262 px ball does not spin, 100 px in
+  // 0.13 s does (tried in the real window, docs/viewer.md).
   float flick_min_deg_s = 90.0f;
 };
 

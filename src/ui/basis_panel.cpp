@@ -7,6 +7,7 @@
 
 #include "math/orthogonality.h"
 #include "math/rotation_matrix.h"
+#include "ui/axis_demo.h"
 #include "ui/number_format.h"
 
 namespace qv {
@@ -16,13 +17,16 @@ const glm::vec4 kAxisColors[3] = {{0.95f, 0.3f, 0.3f, 1.0f}, {0.35f, 0.9f, 0.35f
 
 bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// u, v, w from the rotation centre, and the point reached by walking p_u along u, p_v along v, p_w along w.
+// u, v, w from the rotation centre, and the point reached by walking p_u along u, p_v along v, p_w along w;
+// all of it where the model is drawn, so moved with it by the Arbitrary axis turn (the shader's composite).
 void add_basis_lines(const PanelContext& context, const glm::dmat3& r, const glm::dvec3& uvw, const glm::vec3& p,
                      PanelOutput& out) {
   float radius = context.model.radius > 0.0f ? context.model.radius : 1.0f;
-  glm::vec3 c = context.pivot, at = c;
+  const glm::dmat4 placed = axis_demo_composite(context.viewer->axis_demo);  // the identity when it is off
+  const glm::vec3 c(placed * glm::dvec4(glm::dvec3(context.pivot), 1.0));
+  glm::vec3 at = c;
   for (int i = 0; i < 3; ++i) {
-    glm::vec3 axis(r[i]);
+    glm::vec3 axis(glm::dmat3(placed) * r[i]);
     out.lines.push_back({c, c + 1.3f * radius * axis, kAxisColors[i]});
     glm::vec3 next = at + static_cast<float>(uvw[i]) * axis;
     out.lines.push_back({at, next, kAxisColors[i] * glm::vec4(0.7f, 0.7f, 0.7f, 1.0f)});
@@ -33,7 +37,8 @@ void add_basis_lines(const PanelContext& context, const glm::dmat3& r, const glm
   for (int i = 0; i < 3; ++i) {
     glm::vec3 e(0.0f);
     e[i] = s;
-    out.lines.push_back({c + p - e, c + p + e, white});
+    const glm::vec3 q = c + glm::vec3(glm::dmat3(placed) * glm::dvec3(p));
+    out.lines.push_back({q - e, q + e, white});
   }
 }
 

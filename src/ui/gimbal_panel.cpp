@@ -121,7 +121,7 @@ void draw_four_rings(const PanelContext& context, const FourGimbalAngles& angles
 void draw_frame_note(PanelState& state, const GimbalPreset& preset) {
   GimbalPanelState& g = state.gimbal;
   if (preset.kind == GimbalPresetKind::apollo11) {
-    ImGui::TextDisabled("on the model's own axes (glTF: nose +z, up +y, wings x)");
+    ImGui::TextDisabled("on the model's own axes");
     return;
   }
   if (ImGui::Checkbox("lecture's frame: nose y, up z", &g.lecture_frame)) {

@@ -51,9 +51,10 @@ GimbalPreset gimbal_preset(GimbalPresetKind kind, const EulerConvention& convent
       // CM X (roll), Z (yaw), Y (pitch) on the model's nose (z), up (y), wings (x): intrinsic "ZYX".
       p.convention = *parse_euler_convention("ZYX");
       p.angle_names = {"roll", "yaw", "pitch"};
+      // Each axis named once, by the model's letter the formula uses (the CM's X, Z, Y stay in the docs).
       p.formula =
-          "R = Rz(roll) Ry(yaw) Rx(pitch): the outer gimbal rolls about the CM's X (the "
-          "nose), the middle yaws about Z (up), the inner pitches about Y (the wings)";
+          "R = Rz(roll) Ry(yaw) Rx(pitch): the outer gimbal rolls about z (the nose), the middle "
+          "yaws about y (up), the inner pitches about x (the wings)";
       p.pad_deg = glm::dvec3(270.0, 45.0, 101.0);
       p.frame = AxesFrame::model;
       p.named_order = {1, 2, 0};

@@ -84,7 +84,10 @@ void draw_multiples(const LabResult& r, float scale) {
 }  // namespace
 
 void draw_lab_section(const PanelContext& context, LabSectionState& state) {
-  if (!ImGui::CollapsingHeader("Lab: compare this drag")) return;
+  const bool shown = ImGui::CollapsingHeader("Lab: compare this drag");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the last drag run again through every variant: how far their end orientations differ");
+  if (!shown) return;
   const LabDrag* drag = context.last_drag;
   ImGui::BeginDisabled(drag == nullptr);
   if (ImGui::Button("compare this drag") && drag)

@@ -62,7 +62,12 @@ bool draw_lecture_trackball_button(TrackballSettings& s) {
 }
 
 void draw_closed_loop(const TrackballSettings& s, TrackballLessonState& state) {
-  if (!ImGui::CollapsingHeader("Closed loop: absolute vs incremental")) return;
+  const bool shown = ImGui::CollapsingHeader("Closed loop: absolute vs incremental");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the lecture's warning about variant 2: a closed pointer loop leaves the incremental\n"
+        "trackball turned, the absolute one not");
+  if (!shown) return;
   float rho = static_cast<float>(state.loop.circle_radius);
   if (value_slider("circle", &rho, 0.05f, 0.95f, NumberKind::fraction, "of r") && std::isfinite(rho))
     state.loop.circle_radius = rho;

@@ -15,6 +15,7 @@ bool slider_row(const char* label, const char* text, const char* widest, Draw&& 
   const float column = ImGui::CalcTextSize(widest).x;
   const float slider_w = std::max(full - column - style.ItemInnerSpacing.x, ImGui::GetFontSize() * 3.0f);
   const float x0 = ImGui::GetCursorPosX();
+  ImGui::BeginGroup();  // one item: a tooltip after the call belongs to the whole row, not to its label
   ImGui::PushID(label);
   ImGui::SetNextItemWidth(slider_w);
   const bool changed = draw();
@@ -26,6 +27,7 @@ bool slider_row(const char* label, const char* text, const char* widest, Draw&& 
     ImGui::TextUnformatted(label, end);
   }
   ImGui::PopID();
+  ImGui::EndGroup();
   return changed;
 }
 

@@ -13,6 +13,7 @@
 #include "ui/gimbal_panel.h"
 #include "ui/number_format.h"
 #include "ui/panels.h"
+#include "viewer/empty_scene_text.h"
 #include "viewer/key_bindings.h"
 
 namespace qv {
@@ -68,8 +69,9 @@ void draw_status_line(Viewer& viewer, const ScreenRect& r) {
       (kOverlayFlags & ~ImGuiWindowFlags_AlwaysAutoResize) | ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("##status", nullptr, flags)) {
     const float text_y = 0.5f * (r.h - ImGui::GetFontSize());
-    char ms[48];
-    std::snprintf(ms, sizeof ms, "frame %s ms", format_number(viewer.frame_ms(), NumberKind::milliseconds).c_str());
+    char ms[64];  // what WindowSession::end_frame measures: the last frame's work, its first event to the swap
+    std::snprintf(ms, sizeof ms, "last frame %s ms, input to swap",
+                  format_number(viewer.frame_ms(), NumberKind::milliseconds).c_str());
     const float ms_w = ImGui::CalcTextSize(ms).x;
     ImGui::SetCursorPos(ImVec2(ImGui::GetStyle().FramePadding.x, text_y));
     // Made again only when a setting it shows changes: a steady frame allocates nothing.
@@ -131,6 +133,11 @@ void draw_view_messages(Viewer& viewer, const ScreenRect& view) {
                    wrap, 0.6f);
   if (!viewer.had_input())
     message_window("##hint", ImVec2(view.x + pad, view.y + pad), ImVec2(0.0f, 0.0f), "H: keys", wrap, 0.6f);
+  if (viewer.has_model() && !viewer.loading()) {
+    const std::string empty = empty_scene_text(viewer.model_summary());  // where the model would be
+    if (!empty.empty())
+      message_window("##empty", rect_centre(view), ImVec2(0.5f, 0.5f), empty.c_str(), std::min(wrap, 420.0f), 0.8f);
+  }
 }
 
 // The panels' labels (ring names, comparison rows and columns) at their scene points, over the 3D view

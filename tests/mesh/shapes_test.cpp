@@ -2,6 +2,7 @@
 // and the benchmark sphere (triangle counts, closedness, smooth outward normals).
 #include "mesh/shapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -102,15 +103,15 @@ TEST(Aircraft, IsSevenClosedPartsEachWithPositiveVolume) {
   for (double volume : parts.signed_volumes) EXPECT_GT(volume, 0.0);
 }
 
-TEST(Aircraft, NosePointsToPlusZAndIsRed) {
+TEST(Aircraft, NosePointsToPlusZAndIsMagenta) {
   const MeshData mesh = make_aircraft();
   const std::size_t front = extreme_index(mesh, {0, 0, 1});
   EXPECT_EQ(material_of_index(mesh, front), material_named(mesh, "nose"));
   EXPECT_FLOAT_EQ(mesh.positions[mesh.indices[front]].z, 1.0f);  // 2 m long, nose tip at z = +1
   EXPECT_NEAR(mesh.positions[mesh.indices[front]].x, 0.0f, 1e-6f);
-  const glm::vec4 red = mesh.materials[material_named(mesh, "nose")].base_color_factor;
-  EXPECT_GT(red.r, 4.0f * red.g);
-  EXPECT_GT(red.r, 4.0f * red.b);
+  const glm::vec4 magenta = mesh.materials[material_named(mesh, "nose")].base_color_factor;
+  EXPECT_GT(magenta.r, 4.0f * magenta.g);
+  EXPECT_GT(magenta.b, 4.0f * magenta.g);
 }
 
 TEST(Aircraft, FinIsTheTopAndYellowAtTheRear) {
@@ -124,7 +125,7 @@ TEST(Aircraft, FinIsTheTopAndYellowAtTheRear) {
   EXPECT_LT(yellow.b, 0.2f);
 }
 
-TEST(Aircraft, PortWingIsRedOnPlusXAndStarboardGreenOnMinusX) {
+TEST(Aircraft, PortWingIsMagentaOnPlusXAndStarboardTurquoiseOnMinusX) {
   // Facing +Z with +Y up in a right-handed frame, +X is on the left: port.
   const glm::vec3 forward(0, 0, 1), up(0, 1, 0);
   const glm::vec3 right = glm::cross(forward, up);
@@ -135,6 +136,7 @@ TEST(Aircraft, PortWingIsRedOnPlusXAndStarboardGreenOnMinusX) {
   const glm::vec4 port = mesh.materials[material_named(mesh, "port_wing")].base_color_factor;
   const glm::vec4 starboard = mesh.materials[material_named(mesh, "starboard_wing")].base_color_factor;
   EXPECT_GT(port.r, 4.0f * port.g);
+  EXPECT_GT(starboard.b, 4.0f * starboard.r);
   EXPECT_GT(starboard.g, 4.0f * starboard.r);
   // the extremes across the span are the wing tips: 2 m wingspan
   EXPECT_EQ(material_of_index(mesh, extreme_index(mesh, {1, 0, 0})), material_named(mesh, "port_wing"));
@@ -158,6 +160,34 @@ TEST(Aircraft, CanopyIsOnTopAtTheFrontAndBellyFacesDown) {
     // the white body never covers the underside, so a view from below is never mistaken for one from above
     if (material == body) {
       EXPECT_GT(mesh.normals[mesh.indices[i]].y, -0.5f);
+    }
+  }
+}
+
+// HSV of a linear colour's sRGB encoding (the textbook formulas): hue in degrees, saturation, value.
+glm::vec3 srgb_hsv(glm::vec3 linear) {
+  const auto encode = [](float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1 / 2.4f) - 0.055f; };
+  const glm::vec3 c(encode(linear.r), encode(linear.g), encode(linear.b));
+  const float hi = std::max({c.r, c.g, c.b}), lo = std::min({c.r, c.g, c.b}), d = hi - lo;
+  if (!(d > 0.0f)) return {0.0f, 0.0f, hi};
+  float h = hi == c.r   ? 60.0f * std::fmod((c.g - c.b) / d, 6.0f)
+            : hi == c.g ? 60.0f * ((c.b - c.r) / d + 2.0f)
+                        : 60.0f * ((c.r - c.g) / d + 4.0f);
+  if (h < 0.0f) h += 360.0f;
+  return {h, d / hi, hi};
+}
+
+// The axes are drawn x red, y green, z blue (sRGB hues 0, 120 and about 220 degrees). No saturated part of
+// the aircraft lies within 40 degrees of those hues, so none reads as an axis; the dark and grey parts
+// (sRGB value or saturation under 0.35) are no colour to mistake.
+TEST(Aircraft, NoPartHasAnAxisColour) {
+  const MeshData mesh = make_aircraft();
+  for (const Material& m : mesh.materials) {
+    const glm::vec3 hs = srgb_hsv(glm::vec3(m.base_color_factor));
+    if (hs.y < 0.35f || hs.z < 0.35f) continue;
+    for (float axis_hue : {0.0f, 120.0f, 220.0f}) {
+      const float apart = std::min(std::fabs(hs.x - axis_hue), 360.0f - std::fabs(hs.x - axis_hue));
+      EXPECT_GT(apart, 40.0f) << m.name << " hue " << hs.x << " near the axis hue " << axis_hue;
     }
   }
 }

@@ -2,12 +2,14 @@
 // are (window pixels, origin top-left), and the trackball's ball is the viewport's: at every size from
 // 640x480 to 2560x1440 and at content scale 2, the ball sits inside the viewport, no panel covers it or
 // another panel, and nothing leaves the window. A window too small for the panels is the view alone.
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "hosts/headless_render.h"
 #include "json/json_parse.h"
+#include "test_scenes.h"
 
 namespace qv {
 namespace {
@@ -27,8 +29,10 @@ bool overlap(const Rect& a, const Rect& b) {
   return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
 }
 
-JsonValue render_state(glm::ivec2 size, float scale, std::vector<std::string>* warnings = nullptr) {
+JsonValue render_state(glm::ivec2 size, float scale, std::vector<std::string>* warnings = nullptr,
+                       const std::string& panels_ini = "") {
   HeadlessOptions options;
+  options.panels_ini_path = panels_ini;
   options.ui = true;
   options.size = size;
   options.size_given = true;
@@ -91,6 +95,41 @@ TEST(LayoutReport, TheBallAndThePanelsShareTheWindowAtEverySize) {
     // Wide windows open Trackball and Orientation; narrow ones start with every tab closed.
     const bool narrow = c.size.x < 900 * c.scale;
     EXPECT_EQ(panels->array[0].find("open")->boolean, !narrow);
+  }
+}
+
+// The view keeps at least 40 % of the width wherever the panels stand in columns (900 to 1186 wide: one
+// column, so a 900-wide window's view is 900 - 356 = 544 px, not 188), and with the Model panel and three
+// more right-hand panels open the Model panel keeps at least 160 px, not just its title bar (19 px).
+TEST(LayoutReport, TheViewKeepsItsShareAndTheModelPanelItsRoomAtTheUsualSizes) {
+  const std::string ini = test::temp_folder("layout_share") + "/four_right_open.ini";
+  {
+    std::ofstream f(ini);
+    for (const char* title : {"Euler gimbals", "Interpolation", "Arbitrary axis", "Model"})
+      f << "[Window][" << title << "]\nCollapsed=0\n\n";
+  }
+  const struct {
+    glm::ivec2 size;
+    double least_view_w;
+  } cases[] = {{{640, 480}, 0},    {{900, 700}, 544},    {{1024, 768}, 668},
+               {{1280, 800}, 568}, {{1920, 1080}, 1088}, {{2560, 1440}, 1728}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(testing::Message() << c.size.x << "x" << c.size.y);
+    JsonValue state = render_state(c.size, 1.0f, nullptr, ini);
+    const JsonValue* layout = state.find("layout");
+    ASSERT_TRUE(layout);
+    const Rect view = rect_of(layout->find("viewport"));
+    EXPECT_GE(view.w, c.least_view_w);
+    if (c.size.x >= 900) {
+      EXPECT_GE(view.w, 0.4 * c.size.x);
+    }
+    const JsonValue* panels = layout->find("panels");
+    ASSERT_TRUE(panels && panels->is_array());
+    for (const JsonValue& p : panels->array) {
+      if (p.find("name")->string != "Model" || c.size.x < 900) continue;
+      EXPECT_TRUE(p.find("open")->boolean);
+      EXPECT_GE(rect_of(p.find("rect")).h, 160.0);
+    }
   }
 }
 

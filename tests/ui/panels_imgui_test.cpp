@@ -1,12 +1,14 @@
 // ImGui frames without a renderer: every panel draws (open and collapsed, in every comparison mode, at
 // gimbal lock) without ImGui's assertions, idle panels change nothing, the docked layout keeps the
 // middle of the window clear, and the panel choices pass through ImGui's own ini reader and writer.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "ui/gimbal_panel.h"
 #include "ui/interpolation_player.h"
@@ -395,6 +397,55 @@ TEST_F(PanelsFrame, ClickingATitleOpensAndClosesItsPanel) {
   EXPECT_FALSE(collapsed());
   click();
   EXPECT_TRUE(collapsed());
+}
+
+// The Change of basis axes are drawn where the model is: with the Arbitrary axis turning it 180 degrees
+// about the vertical line through (1, 0, 0), the model's centre at the origin is drawn at (2, 0, 0) and
+// its x axis points along -x (hand-worked: a half turn about y maps (x, y, z) - p to -(x - px), y, -(z - pz)).
+TEST_F(PanelsFrame, TheChangeOfBasisAxesFollowTheModelTurnedAboutAnArbitraryAxis) {
+  frame();
+  open_all();
+  frame();  // the panels open (a closed Arbitrary axis panel ends its turn)
+  viewer_settings_.axis_demo.enabled = true;
+  viewer_settings_.axis_demo.point = glm::vec3(1.0f, 0.0f, 0.0f);
+  viewer_settings_.axis_demo.direction = glm::vec3(0.0f, 1.0f, 0.0f);
+  viewer_settings_.axis_demo.angle_deg = 180.0f;
+  context_.pivot = glm::vec3(0.0f);
+  state_.basis.draw_axes = true;
+  frame();
+  const PanelOutput out = frame();
+  ASSERT_TRUE(viewer_settings_.axis_demo.enabled);    // both panels open: the turn stays
+  const glm::vec4 x_colour(0.95f, 0.3f, 0.3f, 1.0f);  // the basis panel's u (x) colour
+  const auto u =
+      std::find_if(out.lines.begin(), out.lines.end(), [&](const WorldSegment& l) { return l.color == x_colour; });
+  ASSERT_NE(u, out.lines.end());
+  EXPECT_NEAR(glm::distance(u->a, glm::vec3(2.0f, 0.0f, 0.0f)), 0.0f, 1e-5f);
+  const glm::vec3 x_axis = glm::normalize(u->b - u->a);
+  EXPECT_NEAR(glm::distance(x_axis, glm::vec3(-1.0f, 0.0f, 0.0f)), 0.0f, 1e-5f);
+}
+
+// Every option of the Trackball panel explains itself: the pointer swept over the open panel (in a window
+// tall enough that it does not scroll) finds no hovered widget without a tooltip.
+TEST_F(PanelsFrame, EveryTrackballPanelOptionHasATooltip) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(1280.0f, 1600.0f);
+  for (int i = 0; i < 3; ++i) frame();
+  const ScreenRect r = state_.panel_layout.layout.panels[0].rect;  // Trackball, top of the left column
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  int hovered = 0;
+  std::string missing;
+  for (float y = r.y + ImGui::GetFrameHeight() + 2.0f; y < r.bottom() - 2.0f; y += 4.0f) {
+    for (float x = r.x + 4.0f; x < r.right() - 4.0f; x += 10.0f) {
+      io.MousePos = ImVec2(x, y);
+      frame();
+      if (g.HoveredId == 0) continue;  // text, a separator, empty room
+      ++hovered;
+      const ImGuiWindow* tooltip = ImGui::FindWindowByName("##Tooltip_00");
+      if (!tooltip || !tooltip->Active) missing += " (" + std::to_string(int(x)) + ", " + std::to_string(int(y)) + ")";
+    }
+  }
+  EXPECT_GT(hovered, 100);
+  EXPECT_TRUE(missing.empty()) << "no tooltip at" << missing;
 }
 
 }  // namespace

@@ -92,9 +92,9 @@ TEST_F(ViewerTest, MovingAfterTheReleaseChangesNothing) {
   EXPECT_FALSE(viewer.trackball().spinning());
 }
 
-// A damped spin ends once the rest of its travel would move the ball's rim less than half a pixel: the
-// still frame then comes at once instead of after seconds of invisible turning.
-TEST_F(ViewerTest, ADampedSpinEndsWhenWhatIsLeftOfItIsUnderHalfAPixel) {
+// A damped spin ends once its ball's rim moves less than a pixel a frame at 60 Hz (60 px/s): the still
+// frame then comes at once instead of after seconds of invisible turning.
+TEST_F(ViewerTest, ADampedSpinEndsWhenItsRimMovesUnderAPixelAFrame) {
   TrackballSettings s = viewer.trackball().settings();
   s.spin = true;
   s.spin_half_life_s = 0.5f;
@@ -105,16 +105,15 @@ TEST_F(ViewerTest, ADampedSpinEndsWhenWhatIsLeftOfItIsUnderHalfAPixel) {
   handle(pointer(T::release, 0.30, c.x + 90, c.y));
   ASSERT_TRUE(viewer.trackball().spinning());
   const double rim_px = std::max(viewer.trackball().ball().radius_px.x, viewer.trackball().ball().radius_px.y);
-  // The rim's remaining travel of a spin at speed w is w r h / ln 2 (the integral of the decay).
-  auto remaining_px = [&] { return viewer.trackball().spin_speed_rad_s() * rim_px * 0.5 / std::log(2.0); };
-  double t_s = 0.30, last_remaining = remaining_px();
+  auto rim_px_s = [&] { return viewer.trackball().spin_speed_rad_s() * rim_px; };
+  double t_s = 0.30, last_rim_px_s = rim_px_s();
   while (viewer.trackball().spinning() && t_s < 30.0) {
-    last_remaining = remaining_px();
+    last_rim_px_s = rim_px_s();
     viewer.advance(t_s += 0.01);
   }
   EXPECT_FALSE(viewer.trackball().spinning());
-  EXPECT_GE(last_remaining, 0.5);         // it was still visible a frame before it stopped
-  EXPECT_LT(last_remaining, 0.5 * 1.02);  // and no later than needed (0.01 s of decay is 1.4 %)
+  EXPECT_GE(last_rim_px_s, 60.0);         // it was still visible a frame before it stopped
+  EXPECT_LT(last_rim_px_s, 60.0 * 1.02);  // and no later than needed (0.01 s of decay is 1.4 %)
   EXPECT_FALSE(viewer.in_motion(t_s + Viewer::still_delay_s));
 }
 

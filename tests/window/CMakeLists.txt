@@ -4,7 +4,7 @@
 add_executable(window_tests ${CMAKE_CURRENT_SOURCE_DIR}/window_run.cpp ${CMAKE_CURRENT_SOURCE_DIR}/window_drag_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/window_frames_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/window_files_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/window_keys_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/window_fields_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/window_fields_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/window_spin_test.cpp)
 target_link_libraries(window_tests PRIVATE image json test_support GTest::gtest_main)
 target_compile_definitions(window_tests PRIVATE
   QUATVIEW_BINARY="$<TARGET_FILE:quatview>"

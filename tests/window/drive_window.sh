@@ -22,6 +22,10 @@
 #                (refused; OUTDIR/held.png), then drag by (100, 40) over the view (OUTDIR/rest.png 1 s later)
 #   snap         drag by (DX, DY), then S over the view (the snap animates to an axis-aligned orientation)
 #   click        OUTDIR/held.png, then click at (DX, DY) (e.g. a panel's title: it opens or closes), then wait
+#   release      press at the centre, move by (DX, DY) in $QUATVIEW_DRAG_STEPS (default 60) equal moves
+#                $QUATVIEW_DRAG_STEP_S (default 0.016) s apart, release at once without holding still;
+#                OUTDIR/held.png 0.5 s after the release (the still frame is there), OUTDIR/rest.png 0.5 s
+#                later (a spin: they differ)
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
 #                1 s after the release (the window's pixels, taken with ImageMagick's import)
@@ -81,6 +85,16 @@ drag_path() {
       x = 640 + dx * t - bow * dy / len; y = 400 + dy * t + bow * dx / len
       printf "mousemove --window %s %d %d\nsleep 0.008\n", wid, x, y
     }
+  }' | xdotool -
+}
+
+# A straight drag from the centre by (DX, DY), released right after its last move: one xdotool reads the
+# moves from a pipe, so the times between them are the sleeps.
+drag_release() {
+  awk -v dx="$dx" -v dy="$dy" -v wid="$wid" -v n="${QUATVIEW_DRAG_STEPS:-60}" -v dt="${QUATVIEW_DRAG_STEP_S:-0.016}" 'BEGIN {
+    printf "mousemove --window %s 640 400\nmousedown 1\n", wid
+    for (i = 1; i <= n; ++i) printf "sleep %s\nmousemove --window %s %d %d\n", dt, wid, 640 + dx * i / n, 400 + dy * i / n
+    printf "mouseup 1\n"
   }' | xdotool -
 }
 
@@ -166,6 +180,13 @@ case "$scenario" in
     xdotool mouseup 1
     sleep 0.3
     xdotool key --window "$wid" s
+    ;;
+  release)
+    drag_release
+    sleep 0.5
+    screenshot "$out/held.png"
+    sleep 0.5
+    screenshot "$out/rest.png"
     ;;
   path)
     drag_path

@@ -1,6 +1,6 @@
 // The real window: quatview under Xvfb, driven by xdotool. Without a drag the bundled aircraft faces the
-// camera nose-on (the red nose cone at the centre); dragging right from the centre turns the front of the
-// object to the right (positive rotation about the view's +y), so the nose's red moves right.
+// camera nose-on (the magenta nose cone at the centre); dragging right from the centre turns the front of the
+// object to the right (positive rotation about the view's +y), so the nose's magenta moves right.
 // Also: the release keeps the last move's position, Esc never quits, Ctrl+Q does (exit 0), a recording
 // replays headless to the same orientation, and with no display the window fails naming `quatview render`.
 #include <sys/wait.h>
@@ -17,19 +17,19 @@
 namespace qv {
 namespace {
 
-struct RedBlob {
+struct MagentaBlob {
   int pixels = 0;
   double mean_x = 0.0;
 };
 
-// The nose cone and the port wing are the only saturated red in the picture.
-RedBlob red_pixels(const Image& image) {
-  RedBlob blob;
+// The nose cone and the port wing are the only saturated magenta in the picture.
+MagentaBlob magenta_pixels(const Image& image) {
+  MagentaBlob blob;
   double sum_x = 0.0;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       Rgba8 p = image.pixel(x, y);
-      if (p.r > 150 && p.g < 90 && p.b < 90) {
+      if (p.r > 150 && p.g < 90 && p.b > 100) {
         ++blob.pixels;
         sum_x += x;
       }
@@ -45,12 +45,12 @@ TEST(Window, OpensShowsTheModelAndADragRightTurnsTheNoseRight) {
   ASSERT_EQ(dragged.picture.width, 1280);
   EXPECT_EQ(still.exit_code, 0) << "Ctrl+Q quits with status 0";
   EXPECT_EQ(dragged.exit_code, 0);
-  RedBlob before = red_pixels(still.picture), after = red_pixels(dragged.picture);
+  MagentaBlob before = magenta_pixels(still.picture), after = magenta_pixels(dragged.picture);
   ASSERT_GT(before.pixels, 500) << "the model is not visible in the window";
   ASSERT_GT(after.pixels, 500);
-  // Nose-on, the red is centred (the red port wing on the right balances the nose).
+  // Nose-on, the magenta is centred (the magenta port wing on the right balances the nose).
   EXPECT_GT(after.mean_x, before.mean_x + 20.0)
-      << "red centroid moved from x=" << before.mean_x << " to x=" << after.mean_x;
+      << "magenta centroid moved from x=" << before.mean_x << " to x=" << after.mean_x;
   EXPECT_LT(degrees_between(still.orientation, glm::dquat(1, 0, 0, 0)), 1e-9);
   EXPECT_NE(still.notes.find(std::string("title: quatview - ") + QUATVIEW_BUNDLED_MODEL), std::string::npos)
       << "the title names the model: " << still.notes;

@@ -93,20 +93,20 @@ TEST(WindowFields, ClosingTheInterpolationPanelEndsItsComparison) {
   const std::string ini = read_text(config.settings_file());
   EXPECT_NE(ini.find("\ncompare=0"), std::string::npos) << ini;
   EXPECT_NE(ini.find("[Window][Interpolation]\nPos="), std::string::npos);
-  // The nose cone (saturated red) nose-on below the view's centre (the view lies between x 356 and 924).
-  const auto nose_red = [](const Image& picture) {
-    int red = 0;
+  // The nose cone (saturated magenta) nose-on below the view's centre (the view lies between x 356 and 924).
+  const auto nose_magenta = [](const Image& picture) {
+    int magenta = 0;
     for (int y = 430; y < 470; ++y)
       for (int x = 620; x < 660; ++x) {
         const Rgba8 p = picture.pixel(x, y);
-        red += p.r > 150 && p.g < 90 && p.b < 90;
+        magenta += p.r > 150 && p.g < 90 && p.b > 100;
       }
-    return red;
+    return magenta;
   };
   ASSERT_EQ(run.held.width, 1280);
-  EXPECT_LT(nose_red(run.held), 100) << "the strips did not hide the model before the click";
-  const int red = nose_red(run.picture);
-  EXPECT_GT(red, 800) << "the model is not back at the view's centre";
+  EXPECT_LT(nose_magenta(run.held), 100) << "the strips did not hide the model before the click";
+  const int magenta = nose_magenta(run.picture);
+  EXPECT_GT(magenta, 800) << "the model is not back at the view's centre";
 }
 
 }  // namespace

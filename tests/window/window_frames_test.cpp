@@ -72,13 +72,13 @@ double frames_value(const WindowRun& run, const char* group, const char* key = n
   return v && v->is_number() ? v->number : std::nan("");
 }
 
-// The nose cone and the port wing are the only saturated red in the picture: the model is on screen.
-int red_pixels(const Image& image) {
+// The nose cone and the port wing are the only saturated magenta in the picture: the model is on screen.
+int magenta_pixels(const Image& image) {
   int n = 0;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       const Rgba8 p = image.pixel(x, y);
-      n += p.r > 150 && p.g < 90 && p.b < 90;
+      n += p.r > 150 && p.g < 90 && p.b > 100;
     }
   return n;
 }
@@ -115,7 +115,7 @@ TEST(Window, TheStillFrameAfterADragIsThePictureWithoutInteractiveFrames) {
   RunPair runs = drag_with_and_without_interactive_frames("frames_after_release", kPathDx, kPathDy);
   const Image on = crop(runs.on.rest, runs.viewport), off = crop(runs.off.rest, runs.viewport);
   ASSERT_TRUE(is_valid(on) && is_valid(off)) << "no rest.png, or the viewport is outside it";
-  EXPECT_GT(red_pixels(off), 500) << "the model is not on screen";
+  EXPECT_GT(magenta_pixels(off), 500) << "the model is not on screen";
   EXPECT_TRUE(same_picture(on, off, "frames_after_release"));
 }
 
@@ -125,7 +125,7 @@ TEST(Window, HeldStillMidDragShowsTheStillFrame) {
   RunPair runs = drag_with_and_without_interactive_frames("frames_held", -150, 90);
   const Image on = crop(runs.on.held, runs.viewport), off = crop(runs.off.held, runs.viewport);
   ASSERT_TRUE(is_valid(on) && is_valid(off)) << "no held.png, or the viewport is outside it";
-  EXPECT_GT(red_pixels(off), 500) << "the model is not on screen";
+  EXPECT_GT(magenta_pixels(off), 500) << "the model is not on screen";
   // The whole viewport, the drag's arc included: both runs draw it at the same place.
   EXPECT_TRUE(same_picture(on, off, "frames_held"));
   // The picture was taken with the button down: the arc is there, and gone after the release.
