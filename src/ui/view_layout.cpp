@@ -20,16 +20,15 @@ bool panels_fit(glm::vec2 window, float scale) {
 namespace {
 
 // The least height a panel keeps in its column: its title bar when closed, when open what it wants up to
-// kOpenPanelMinimum.
-float least_height(const PanelRequest& request, const LayoutMetrics& m) {
-  const float s = m.scale > 0.0f ? m.scale : 1.0f;
-  return request.open ? std::clamp(request.wanted_h, m.title_h, kOpenPanelMinimum * s) : m.title_h;
+// open_least.
+float least_height(const PanelRequest& request, const LayoutMetrics& m, float open_least) {
+  return request.open ? std::clamp(request.wanted_h, m.title_h, std::max(open_least, m.title_h)) : m.title_h;
 }
 
 // Stacks a column's panels (one side's, or all when `all_sides`) from `top` down to `bottom`: collapsed
 // ones take their title bar, open ones what they want, but never so much that the panels below lose their
-// least height (or, when even that does not fit, their title bars); a panel whose contents do not fit
-// scrolls.
+// least height: kOpenPanelMinimum, or when the column cannot give every open panel that, an equal share
+// of what the title bars leave. A panel whose contents do not fit scrolls.
 void stack_column(const std::vector<PanelRequest>& panels, PanelSide side, bool all_sides, float x, float w, float top,
                   float bottom, const LayoutMetrics& m, ViewLayout& out) {
   static thread_local std::vector<std::size_t> column;  // kept: a steady frame allocates nothing
@@ -37,9 +36,13 @@ void stack_column(const std::vector<PanelRequest>& panels, PanelSide side, bool 
   for (std::size_t i = 0; i < panels.size(); ++i)
     if (all_sides || panels[i].side == side) column.push_back(i);
   const float gap = 0.5f * m.margin;
-  float least_total = 0.0f;
-  for (std::size_t i : column) least_total += least_height(panels[i], m) + gap;
-  const bool keep_least = least_total <= bottom - top + gap;
+  const float s = m.scale > 0.0f ? m.scale : 1.0f;
+  int open_count = 0;
+  for (std::size_t i : column) open_count += panels[i].open;
+  const float titles = static_cast<float>(column.size() - static_cast<std::size_t>(open_count)) * (m.title_h + gap);
+  const float share =
+      open_count > 0 ? (bottom - top - titles) / static_cast<float>(open_count) - gap : kOpenPanelMinimum * s;
+  const float open_least = std::min(kOpenPanelMinimum * s, share);
   float y = top;
   for (std::size_t k = 0; k < column.size(); ++k) {
     const PanelRequest& request = panels[column[k]];
@@ -47,7 +50,7 @@ void stack_column(const std::vector<PanelRequest>& panels, PanelSide side, bool 
     // Room for the panels below this one.
     float reserved = 0.0f;
     for (std::size_t j = k + 1; j < column.size(); ++j)
-      reserved += (keep_least ? least_height(panels[column[j]], m) : m.title_h) + gap;
+      reserved += least_height(panels[column[j]], m, open_least) + gap;
     float room = std::max(bottom - y - reserved, m.title_h);
     float h = request.open ? std::clamp(request.wanted_h, m.title_h, room) : m.title_h;
     place.rect = {x, y, w, h};

@@ -5,7 +5,8 @@
 // at least kViewShareMin of the window's width, else all of them down the left edge (one column); below
 // kNarrowBelow (window units over the content scale) they collapse to a strip of titled tabs along the top,
 // one open at a time, docked at the left under the strip. In a column every open panel keeps at least
-// kOpenPanelMinimum of height (or what it wants, if less) before the panels above it take more. Panels never overlap
+// kOpenPanelMinimum of height (or what it wants, if less; or an equal share of what the title bars leave
+// when the column is too short for that) before the panels above it take more. Panels never overlap
 // each other, the view or the status line, and never leave the window: an open panel taller than its room scrolls. A
 // window smaller than kPanelsMinimum (times the content scale) shows the view alone. Window units: origin top-left, y
 // down (HiDPI framebuffer pixels never appear here).

@@ -538,14 +538,26 @@ void Viewer::draw_scene(const PixelRect& view_px, glm::ivec2 layer_size, const M
   const CameraSummary* file_camera = active_file_camera();
   const glm::quat camera_axes =
       file_camera ? glm::normalize(glm::quat(file_camera->rotation)) : glm::conjugate(camera_state_.tilt);
+  const glm::mat4 camera_to_clip = camera_view_.projection * camera_view_.view;
+  const glm::vec4 pivot_clip = camera_to_clip * glm::vec4(pivot_, 1.0f);
   for (const GhostCopy& ghost : ghosts_) {
     // Ghosts show absolute orientations, so they are drawn as in rotate-object mode whatever the camera
-    // does: turned about the pivot, shrunk about it, then moved by the offset.
+    // does: turned about the pivot and shrunk about it. Each is seen as the model is, from straight in
+    // front (its own camera): drawn at the pivot, its picture then shifted to where pivot + offset
+    // projects, so equal orientations look equal in every cell (moved in the world instead, the rows
+    // above and below the centre were seen from below and above).
     MeshDrawParams g = params;
     g.orientation = glm::normalize(ghost.orientation * model_frame_);
     g.axis_rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     g.axis_as_matrix = false;
-    g.view = camera_view_.view * glm::translate(glm::mat4(1.0f), pivot_ + ghost.offset) *
+    const glm::vec4 cell_clip = camera_to_clip * glm::vec4(pivot_ + ghost.offset, 1.0f);
+    glm::mat4 shift(1.0f);  // in normalised device coordinates
+    if (cell_clip.w > 0.0f && pivot_clip.w > 0.0f) {
+      shift[3][0] = cell_clip.x / cell_clip.w - pivot_clip.x / pivot_clip.w;
+      shift[3][1] = cell_clip.y / cell_clip.w - pivot_clip.y / pivot_clip.w;
+    }
+    g.projection = shift * camera_view_.projection;
+    g.view = camera_view_.view * glm::translate(glm::mat4(1.0f), pivot_) *
              glm::scale(glm::mat4(1.0f), glm::vec3(ghost.scale)) * glm::translate(glm::mat4(1.0f), -pivot_);
     g.eye_world = camera_view_.eye;
     g.light_dir_world = camera_axes * kLightFromCamera;

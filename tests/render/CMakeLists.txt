@@ -9,7 +9,7 @@ add_executable(render_tests ${CMAKE_CURRENT_SOURCE_DIR}/shader_rotation_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/layout_report_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tangent_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/frame_layers_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame_parts_test.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/input_wait_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/panel_font_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/panel_font_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/side_by_side_test.cpp)
 target_link_libraries(render_tests PRIVATE hosts scripts test_support gl_test_main glad)
 target_compile_definitions(render_tests PRIVATE
   QUATVIEW_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"

@@ -100,7 +100,9 @@ TEST(LayoutReport, TheBallAndThePanelsShareTheWindowAtEverySize) {
 
 // The view keeps at least 40 % of the width wherever the panels stand in columns (900 to 1186 wide: one
 // column, so a 900-wide window's view is 900 - 356 = 544 px, not 188), and with the Model panel and three
-// more right-hand panels open the Model panel keeps at least 160 px, not just its title bar (19 px).
+// more right-hand panels open the Model panel keeps more than its title bar (19 px): 160 px where the
+// column has room for that, else an equal share of what the title bars leave. Hand-worked, 900x700 in one
+// column (6 open, 3 closed): (700 - 25 - 16 - 3 * 23) / 6 - 4 = 94 px; 1024x768: 105 px.
 TEST(LayoutReport, TheViewKeepsItsShareAndTheModelPanelItsRoomAtTheUsualSizes) {
   const std::string ini = test::temp_folder("layout_share") + "/four_right_open.ini";
   {
@@ -110,9 +112,9 @@ TEST(LayoutReport, TheViewKeepsItsShareAndTheModelPanelItsRoomAtTheUsualSizes) {
   }
   const struct {
     glm::ivec2 size;
-    double least_view_w;
-  } cases[] = {{{640, 480}, 0},    {{900, 700}, 544},    {{1024, 768}, 668},
-               {{1280, 800}, 568}, {{1920, 1080}, 1088}, {{2560, 1440}, 1728}};
+    double least_view_w, least_model_h;
+  } cases[] = {{{640, 480}, 0, 0},      {{900, 700}, 544, 94},     {{1024, 768}, 668, 105},
+               {{1280, 800}, 568, 160}, {{1920, 1080}, 1088, 160}, {{2560, 1440}, 1728, 160}};
   for (const auto& c : cases) {
     SCOPED_TRACE(testing::Message() << c.size.x << "x" << c.size.y);
     JsonValue state = render_state(c.size, 1.0f, nullptr, ini);
@@ -128,7 +130,7 @@ TEST(LayoutReport, TheViewKeepsItsShareAndTheModelPanelItsRoomAtTheUsualSizes) {
     for (const JsonValue& p : panels->array) {
       if (p.find("name")->string != "Model" || c.size.x < 900) continue;
       EXPECT_TRUE(p.find("open")->boolean);
-      EXPECT_GE(rect_of(p.find("rect")).h, 160.0);
+      EXPECT_GE(rect_of(p.find("rect")).h, c.least_model_h);
     }
   }
 }
