@@ -7,7 +7,8 @@
 # --record OUTDIR/record.jsonl --state-out OUTDIR/state.json --screenshot-on-exit OUTDIR/window.png and any
 # further ARGS; drives it with xdotool as SCENARIO says, and quits it with Ctrl+Q. OUTDIR/exit_code holds
 # the viewer's exit status, OUTDIR/stderr what it printed there; OUTDIR/notes one line per fact the scenario
-# checked from outside. QUATVIEW_XVFB_SCREEN=WxH sets the screen (default 1600x1000) for larger windows.
+# checked from outside. QUATVIEW_XVFB_SCREEN=WxH sets the screen (default 1600x1000) for larger windows,
+# QUATVIEW_WINDOW_SIZE=WxH the window (default 1280x800; the panel coordinates below assume that).
 #   still        open, wait, quit
 #   drag         press at the centre, move by (DX, DY) in 10 steps, hold still, release
 #   drag_flee    the same, then move far away right after the release (must change nothing)
@@ -26,6 +27,7 @@
 #                $QUATVIEW_DRAG_STEP_S (default 0.016) s apart, release at once without holding still;
 #                OUTDIR/held.png 0.5 s after the release (the still frame is there), OUTDIR/rest.png 0.5 s
 #                later (a spin: they differ)
+#   keys         over the view, the keys in $QUATVIEW_KEYS (xdotool names, space-separated) 0.3 s apart
 #   path         press at the centre, move along a curve to (DX, DY) at ~120 moves a second, hold still,
 #                release; OUTDIR/held.png is what the X server shows 0.8 s into the hold, OUTDIR/rest.png
 #                1 s after the release (the window's pixels, taken with ImageMagick's import)
@@ -51,7 +53,7 @@ fi
 export XDG_CONFIG_HOME="$out/config"
 cd "$out"
 # --exit-after is only a safety net: Ctrl+Q quits once the scenario is done.
-"$quatview" "$model" --size 1280x800 --exit-after 60 --record "$out/record.jsonl" --state-out "$out/state.json" \
+"$quatview" "$model" --size "${QUATVIEW_WINDOW_SIZE:-1280x800}" --exit-after 60 --record "$out/record.jsonl" --state-out "$out/state.json" \
   --screenshot-on-exit "$out/window.png" "$@" 2> "$out/stderr" &
 pid=$!
 # The title names the model once it is loaded and shown; then the panels settle over a few frames.
@@ -180,6 +182,13 @@ case "$scenario" in
     xdotool mouseup 1
     sleep 0.3
     xdotool key --window "$wid" s
+    ;;
+  keys)
+    xdotool mousemove --window "$wid" 640 400
+    for key in ${QUATVIEW_KEYS:-}; do
+      sleep 0.3
+      xdotool key --window "$wid" "$key"
+    done
     ;;
   release)
     drag_release
