@@ -313,8 +313,16 @@ TEST(Trackball, NoSpinSlowerThanAPixelAFrameEvenWithoutAThreshold) {
   flick(tb, 10.0 / 240.0 * 0.01, 0.01, 10);  // 10/240 rad/s
   EXPECT_FALSE(tb.spinning());
   Trackball fast = make({800, 600}, s);
-  flick(fast, 0.5 * 0.01, 0.01, 10);  // 0.5 rad/s = 120 px/s at the rim
+  const double t = flick(fast, 0.5 * 0.01, 0.01, 10);  // 0.5 rad/s = 120 px/s at the rim
   EXPECT_TRUE(fast.spinning());
+  // While it spins its rim moves at least 60 px/s: the panel's whole-degree speed (0.25 rad/s = 14 deg/s
+  // here) never reads "spin 0 deg/s"; after one half-life (0.5 s) it has ended.
+  for (int frame = 1; frame <= 60; ++frame) {
+    fast.update(t + frame / 60.0);
+    if (!fast.spinning()) break;
+    EXPECT_GE(fast.spin_speed_rad_s() * 240.0, 60.0) << frame;
+  }
+  EXPECT_FALSE(fast.spinning());
 }
 
 TEST(Trackball, NoSpinAfterAPauseAndAPressStopsIt) {
