@@ -361,7 +361,11 @@ void Viewer::advance(double t_s) {
     // multisampling first (a third of the time at 1M triangles), antialiased in the next frame. Decided
     // from the frame on screen, so advancing twice before a draw decides the same.
     const bool from_unsampled = still_samples_ > 1 && shown_interactive_ && shown_reduced_;
-    if (settings_.interactive_frames && in_motion(t_s))
+    // A comparison playing (its copies replace the model, nothing else moves) keeps the still picture:
+    // the copies' detail is what it shows.
+    const bool comparison_playing = hide_model_ && !trackball_.dragging() && !trackball_.spinning() &&
+                                    !trackball_.snapping() && t_s - last_motion_s_ >= still_delay_s;
+    if (settings_.interactive_frames && in_motion(t_s) && !comparison_playing)
       quality_ = interactive_quality_.interactive();
     else
       quality_ = from_unsampled ? interactive_quality_.draft_still() : interactive_quality_.still();

@@ -117,6 +117,23 @@ TEST_F(ViewerTest, ADampedSpinEndsWhenItsRimMovesUnderAPixelAFrame) {
   EXPECT_FALSE(viewer.in_motion(t_s + Viewer::still_delay_s));
 }
 
+// Play in a comparison (the copies replace the model) keeps the still picture, whatever a slow machine's
+// interactive step; the same animation with the model shown draws interactive frames.
+TEST_F(ViewerTest, APlayingComparisonKeepsTheStillPicture) {
+  viewer.set_automatic_quality(true);
+  viewer.interactive_quality().report_still(1000.0);  // slow: interactive frames drop resolution
+  ASSERT_LT(viewer.interactive_quality().interactive().scale, 1.0f);
+  t = 5.0;
+  viewer.request_animation_frame();
+  viewer.advance(t);
+  EXPECT_TRUE(viewer.frame_quality().interactive);
+  viewer.set_hide_model(true);
+  viewer.request_animation_frame();
+  viewer.advance(t += 0.02);
+  EXPECT_FALSE(viewer.frame_quality().interactive);
+  EXPECT_EQ(viewer.frame_quality().scale, 1.0f);
+}
+
 TEST_F(ViewerTest, AFlicksSpinSpeedIsThePointersAngularSpeedOverItsLast100ms) {
   TrackballSettings s = viewer.trackball().settings();
   s.spin = true;
