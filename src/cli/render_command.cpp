@@ -45,8 +45,8 @@ const ArgumentSpec& render_arguments() {
         {"--camera", "", 1, "N", "look through the model file's camera N (quatview info lists them)"},
         {"--frame", "", 1, "still|interactive",
          "still (default): the full picture; interactive: what the window draws while\n"
-         "the model moves, at its coarsest (the smallest simplified mesh, 0.35 of the\n"
-         "resolution stretched)"},
+         "the model moves, at its coarsest (the smallest simplified mesh; from 50,000\n"
+         "triangles 0.35 of the resolution stretched)"},
         {"--ui", "", 0, "", "draw the panels too"},
         {"--panels", "", 1, "FILE.ini", "with --ui: start from this imgui.ini (open panels, panel choices); read only"},
         {"--content-scale", "", 1, "S", "with --ui: HiDPI content scale 1 or 2 (fonts and panels scale; default 1)"},

@@ -150,9 +150,10 @@ void draw_trackball_panel(PanelContext& context, TrackballLessonState& lessons, 
   ImGui::SameLine();
   if (ImGui::Button("Upright")) out.upright = true;
   tip("T: the nearest orientation whose up axis is vertical (no roll)");
-  if (st.spinning) {
+  if (st.spinning) {  // short, so that it fits the button row at the default width
     ImGui::SameLine();
-    ImGui::Text("spin %s deg/s", format_number(st.spin_speed_deg_s, NumberKind::whole).c_str());
+    ImGui::Text("%s\xC2\xB0/s", format_number(st.spin_speed_deg_s, NumberKind::whole).c_str());
+    tip("the spin's speed now; it ends when the ball's rim moves under 60 px/s");
   }
 
   draw_closed_loop(s, lessons);

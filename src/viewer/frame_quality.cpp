@@ -4,15 +4,17 @@
 
 namespace qv {
 
-void InteractiveQuality::reset(int lod_levels, int still_samples) {
+void InteractiveQuality::reset(int lod_levels, int still_samples, std::size_t triangles) {
   still_samples_ = still_samples > 1 ? still_samples : 0;
   steps_.clear();
   for (int level = 0; level <= std::max(lod_levels, 0); ++level) steps_.push_back({level, still_samples_, 1.0f, true});
   const int coarsest = std::max(lod_levels, 0);
   if (still_samples_ > 1) steps_.push_back({coarsest, 0, 1.0f, true});
-  steps_.push_back({coarsest, 0, 0.75f, true});
-  steps_.push_back({coarsest, 0, 0.5f, true});
-  steps_.push_back({coarsest, 0, kMinScale, true});
+  if (triangles >= kReduceResolutionFromTriangles) {
+    steps_.push_back({coarsest, 0, 0.75f, true});
+    steps_.push_back({coarsest, 0, 0.5f, true});
+    steps_.push_back({coarsest, 0, kMinScale, true});
+  }
   step_ = 0;
   fast_run_ = 0;
   measured_ = false;

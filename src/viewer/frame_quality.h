@@ -5,6 +5,7 @@
 // model keeps the full picture while it moves.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace qv {
@@ -29,10 +30,13 @@ class InteractiveQuality {
   static constexpr double kFastMs = 6.5;
   static constexpr int kFastFrames = 8;
   static constexpr float kMinScale = 0.35f;
+  // A mesh of fewer triangles never drops resolution: drawing it costs little, so a slow frame is the
+  // window's other work, which a smaller scene does not save, and the model would only turn blocky.
+  static constexpr std::size_t kReduceResolutionFromTriangles = 50000;
 
-  // The steps for a model with `lod_levels` simplified levels, a still frame of `still_samples`; back to
-  // the full picture until frames are measured.
-  void reset(int lod_levels, int still_samples);
+  // The steps for a model of `triangles` triangles with `lod_levels` simplified levels, a still frame of
+  // `still_samples`; back to the full picture until frames are measured.
+  void reset(int lod_levels, int still_samples, std::size_t triangles = kReduceResolutionFromTriangles);
   FrameQuality still() const;
   // The still frame's first picture when it follows interactive frames without multisampling: the full
   // mesh at full resolution, not yet antialiased (the still frame itself follows).

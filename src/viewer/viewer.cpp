@@ -66,7 +66,7 @@ void Viewer::set_model(MeshData mesh,  // NOLINT(performance-unnecessary-value-p
   ++mesh_generation_;
   level_triangles_.clear();
   levels_note_.clear();
-  interactive_quality_.reset(0, still_samples_);
+  interactive_quality_.reset(0, still_samples_, mesh.triangle_count());
   lod_builder_.cancel();
   bounds_ = mesh.bounds;
   pivot_ = bounds_.center;
@@ -92,7 +92,7 @@ void Viewer::apply_levels(InteractionMesh prepared) {
   for (int i = 1; i <= gpu_mesh_.level_count(); ++i) level_triangles_.push_back(gpu_mesh_.triangle_count(i));
   levels_note_ = levels.note;
   ++mesh_generation_;
-  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_);
+  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_, gpu_mesh_.triangle_count());
   dirty_ = true;  // the panels show the levels
 }
 
@@ -102,7 +102,7 @@ void Viewer::wait_for_levels() {
 
 void Viewer::set_still_samples(int samples) {
   still_samples_ = samples > 1 ? samples : 0;
-  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_);
+  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_, gpu_mesh_.triangle_count());
   if (!automatic_quality_) quality_ = interactive_quality_.still();
 }
 

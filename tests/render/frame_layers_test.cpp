@@ -200,7 +200,8 @@ TEST_F(FrameLayers, TheMultisampledStillFrameIsTheHeadlessPictureAntialiased) {
 }
 
 TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsampledThenAntialiased) {
-  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  // Large enough to drop resolution too (a small model's interactive frame keeps it: frame_quality.h).
+  viewer_.set_model(make_uv_sphere(InteractiveQuality::kReduceResolutionFromTriangles), "sphere", {}, {});
   viewer_.settings().show_panels = false;
   viewer_.settings().shading = Shading::flat;
   viewer_.set_still_samples(4);

@@ -54,8 +54,9 @@ TEST(ScreenshotBundled, WithTrackballOverlay) {
 }
 
 // The window's interactive frame at its coarsest (`render --frame interactive`): the aircraft has too few
-// triangles for simplified levels, so it is the same scene at 0.35 of the resolution, stretched.
-TEST(ScreenshotBundled, InteractiveFrameAtReducedResolution) {
+// triangles for simplified levels or a lower resolution (a small model never turns blocky), so it is the
+// full picture (headless has no multisampling to drop).
+TEST(ScreenshotBundled, ASmallModelsInteractiveFrameIsTheFullPicture) {
   HeadlessOptions options = flat();
   options.interactive_frame = true;
   expect_render_matches(kBundled, "plane_oblique_interactive", "euler:ZXY:30,20,10", options);

@@ -316,7 +316,7 @@ TEST(Trackball, NoSpinSlowerThanAPixelAFrameEvenWithoutAThreshold) {
   const double t = flick(fast, 0.5 * 0.01, 0.01, 10);  // 0.5 rad/s = 120 px/s at the rim
   EXPECT_TRUE(fast.spinning());
   // While it spins its rim moves at least 60 px/s: the panel's whole-degree speed (0.25 rad/s = 14 deg/s
-  // here) never reads "spin 0 deg/s"; after one half-life (0.5 s) it has ended.
+  // here) never reads "0°/s"; after one half-life (0.5 s) it has ended.
   for (int frame = 1; frame <= 60; ++frame) {
     fast.update(t + frame / 60.0);
     if (!fast.spinning()) break;

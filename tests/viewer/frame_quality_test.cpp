@@ -32,10 +32,24 @@ TEST(InteractiveQuality, StepsDropLevelsThenSamplesThenResolution) {
 
 TEST(InteractiveQuality, WithoutLevelsOrSamplesOnlyResolutionIsLeft) {
   InteractiveQuality q;
-  q.reset(0, 0);  // a small model, headless
+  q.reset(0, 0, 60000);  // a large model without levels, headless
   ASSERT_EQ(q.step_count(), 4);
   EXPECT_EQ(q.interactive(), (FrameQuality{0, 0, 1.0f, true}));
   EXPECT_EQ(q.coarsest(), (FrameQuality{0, 0, 0.35f, true}));
+}
+
+// A small model (the bundled aircraft has 408 triangles) never looks blocky: however slow the frames, its
+// interactive frame drops only multisampling, never resolution.
+TEST(InteractiveQuality, ASmallModelKeepsFullResolution) {
+  InteractiveQuality q;
+  q.reset(0, 4, 408);
+  ASSERT_EQ(q.step_count(), 2);
+  for (int i = 0; i < 10; ++i) q.report_interactive(1000.0);
+  EXPECT_EQ(q.interactive(), (FrameQuality{0, 0, 1.0f, true}));
+  EXPECT_EQ(q.coarsest(), (FrameQuality{0, 0, 1.0f, true}));
+  InteractiveQuality large;
+  large.reset(0, 4, InteractiveQuality::kReduceResolutionFromTriangles);
+  EXPECT_EQ(large.coarsest(), (FrameQuality{0, 0, InteractiveQuality::kMinScale, true}));
 }
 
 TEST(InteractiveQuality, AFrameTwiceTooSlowJumpsTwoStepsAndFastFramesComeBackOneAtATime) {

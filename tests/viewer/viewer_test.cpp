@@ -121,8 +121,7 @@ TEST_F(ViewerTest, ADampedSpinEndsWhenItsRimMovesUnderAPixelAFrame) {
 // interactive step; the same animation with the model shown draws interactive frames.
 TEST_F(ViewerTest, APlayingComparisonKeepsTheStillPicture) {
   viewer.set_automatic_quality(true);
-  viewer.interactive_quality().report_still(1000.0);  // slow: interactive frames drop resolution
-  ASSERT_LT(viewer.interactive_quality().interactive().scale, 1.0f);
+  viewer.interactive_quality().report_still(1000.0);  // slow: interactive frames from the first
   t = 5.0;
   viewer.request_animation_frame();
   viewer.advance(t);
