@@ -24,6 +24,9 @@ AngularVelocity MotionHistory::velocity(double t_end_s, double window_s, Rotatio
   if (newest.t_s < t_end_s - window_s) return result;  // the pointer stopped before release
   std::size_t start = 1;
   while (start + 1 < count_ && from_newest(start + 1).t_s >= t_end_s - window_s) ++start;
+  // Events that arrived together (a slow frame delivers its moves at one time) say nothing about the
+  // time between them: measure from an older sample until the span is long enough to mean something.
+  while (start + 1 < count_ && t_end_s - from_newest(start).t_s < min_span_s) ++start;
   const Sample& oldest = from_newest(start);
   const double span_s = t_end_s - oldest.t_s;
   if (!(span_s > 0.0)) return result;

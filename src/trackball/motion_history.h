@@ -31,8 +31,11 @@ class MotionHistory {
 
   // The mean angular velocity from the oldest sample no older than window_s before t_end_s to the newest
   // sample, divided by the time from that sample to t_end_s (a pause before release slows the result).
-  // When only the newest sample is that recent, the one before it is the start. Nothing (speed 0) when
-  // the newest sample is older than window_s, or there are fewer than two samples.
+  // When only the newest sample is that recent, the one before it is the start; when the start is less
+  // than min_span_s before t_end_s (events a slow frame delivered together carry one time), older samples
+  // are, until the span reaches it. Nothing (speed 0) when the newest sample is older than window_s, or
+  // there are fewer than two samples.
+  static constexpr double min_span_s = 0.008;
   AngularVelocity velocity(double t_end_s, double window_s, RotationFrame frame) const;
 
  private:

@@ -303,6 +303,26 @@ TEST(Trackball, AFlickSpinsUnlessThePointerStoppedBeforeRelease) {
   }
 }
 
+// Moves that a slow frame delivered together carry one time: the speed is measured from the sample before
+// them, not over microseconds. A slow drag (100 px in 1 s) whose last 20 px arrive at once does not spin;
+// a flick whose 150 px all arrive at once, 50 ms after the press, does (150 px in 50 ms, about 500 deg/s).
+TEST(Trackball, MovesDeliveredTogetherAreTimedFromTheSampleBefore) {
+  Trackball slow = make({1280, 800});
+  double t = 0.0;
+  slow.press({640, 400}, {}, t);
+  for (int k = 1; k <= 40; ++k) slow.move({640.0f + 2.0f * k, 400}, t += 0.02);  // 80 px in 0.8 s
+  t += 0.2;  // one slow frame: the last 20 px arrive together
+  for (int k = 1; k <= 10; ++k) slow.move({720.0f + 2.0f * k, 400}, t + 1e-6 * k);
+  slow.release({740, 400}, t + 2e-5);
+  EXPECT_FALSE(slow.spinning());
+
+  Trackball flick = make({1280, 800});
+  flick.press({640, 400}, {}, 0.0);
+  for (int k = 1; k <= 5; ++k) flick.move({640.0f + 30.0f * k, 400}, 0.05 + 1e-6 * k);
+  flick.release({790, 400}, 0.05 + 1e-5);
+  EXPECT_TRUE(flick.spinning());
+}
+
 // With no flick threshold, a release whose rim speed is below a pixel a frame at 60 Hz starts no spin
 // either: 10 px/s at the rim of a 240 px ball.
 TEST(Trackball, NoSpinSlowerThanAPixelAFrameEvenWithoutAThreshold) {
