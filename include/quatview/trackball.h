@@ -64,7 +64,8 @@ class QUATVIEW_API VirtualTrackball {
     float snap_duration_s = 0.25f;  // the slerp of snap_to_nearest_canonical(); 0 = instant; 0-60
     UpAxis up_axis = UpAxis::y;     // the turntable's up axis
     bool clamp_elevation = true;    // turntable: the up axis never tips over towards or away from the viewer
-    float flick_min_deg_s = 0.0f;   // a release turning slower than this does not spin; 0 = any motion
+    float flick_min_deg_s =
+        90.0f;  // a release turning slower than this does not spin; 0 = any that moved in the last 50 ms
   };
 
   // The ball on the window, in window units.

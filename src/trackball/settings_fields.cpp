@@ -103,7 +103,9 @@ const std::vector<SettingField> k_fields = {
         "replays use and STATE.json reports: 0.9194288 for the bundled model (replaced on every frame while the fit "
         "is on, so a `set` value shows only without a model or with the fit off in the Trackball panel)"),
     number<&TS::gain>("gain", 0.01f, 100.0f, "", "multiplies the drag angle"),
-    flag<&TS::spin>("spin", "keep turning after a flick: the pointer moved in the last 100 ms before release"),
+    flag<&TS::spin>("spin",
+                    "keep turning after a flick: the pointer moved in the last 50 ms before release, faster than "
+                    "`flick_min_deg_s`"),
     number<&TS::spin_half_life_s>("half_life_s", 0.0f, 3600.0f, " seconds",
                                   "the spin's speed halves every this many seconds; 0 spins at constant speed"),
     number<&TS::max_spin_deg_s>("max_spin_deg_s", 0.0f, 100000.0f, "", "spin speed clamp, degrees per second"),
@@ -126,8 +128,10 @@ const std::vector<SettingField> k_fields = {
     flag<&TS::clamp_elevation>("clamp_elevation",
                                "turntable: the up axis stops where it points at or away from the viewer (no going "
                                "over the top); off, a vertical drag can turn the model upside down"),
-    number<&TS::flick_min_deg_s>("flick_min_deg_s", 0.0f, 100000.0f, "",
-                                 "a release turning slower than this does not spin; 0 = any motion in the last 100 ms"),
+    number<&TS::flick_min_deg_s>(
+        "flick_min_deg_s", 0.0f, 100000.0f, "",
+        "a release turning slower than this over its last 0.1 s does not spin; 0 = any release whose pointer moved in "
+        "the last 50 ms and moves the ball's rim at least 60 px/s"),
     flag<&SettingValues::interactive_frames>(
         "interactive_frames",
         "the viewer's, not the trackball's: lighter frames while the model moves, the full picture 0.1 s after it "

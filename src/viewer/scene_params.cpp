@@ -13,14 +13,26 @@ namespace {
 const glm::quat kIdentity(1.0f, 0.0f, 0.0f, 0.0f);
 
 // Ghosts show absolute orientations, so they are drawn as in rotate-object mode whatever the camera does:
-// turned about the pivot, shrunk about it, then moved by the offset.
+// turned about the pivot and shrunk about it. Each is seen as the model is, from straight in front (its
+// own camera): drawn at the pivot, its picture then shifted to where pivot + offset projects, so equal
+// orientations look equal in every cell (moved in the world instead, the rows above and below the centre
+// were seen from below and above).
 MeshDrawParams ghost_params(const MeshDrawParams& model, const GhostCopy& ghost, const SceneState& s,
                             const glm::quat& camera_axes) {
   MeshDrawParams g = model;
   g.orientation = glm::normalize(ghost.orientation * s.model_frame);
   g.axis_rotation = kIdentity;
   g.axis_as_matrix = false;
-  g.view = s.camera.view * glm::translate(glm::mat4(1.0f), s.pivot + ghost.offset) *
+  const glm::mat4 camera_to_clip = s.camera.projection * s.camera.view;
+  const glm::vec4 pivot_clip = camera_to_clip * glm::vec4(s.pivot, 1.0f);
+  const glm::vec4 cell_clip = camera_to_clip * glm::vec4(s.pivot + ghost.offset, 1.0f);
+  glm::mat4 shift(1.0f);  // in normalised device coordinates
+  if (cell_clip.w > 0.0f && pivot_clip.w > 0.0f) {
+    shift[3][0] = cell_clip.x / cell_clip.w - pivot_clip.x / pivot_clip.w;
+    shift[3][1] = cell_clip.y / cell_clip.w - pivot_clip.y / pivot_clip.w;
+  }
+  g.projection = shift * s.camera.projection;
+  g.view = s.camera.view * glm::translate(glm::mat4(1.0f), s.pivot) *
            glm::scale(glm::mat4(1.0f), glm::vec3(ghost.scale)) * glm::translate(glm::mat4(1.0f), -s.pivot);
   g.eye_world = s.camera.eye;
   g.light_dir_world = camera_axes * light_from_camera();

@@ -54,7 +54,7 @@ void Viewer::set_model(MeshData mesh,  // NOLINT(performance-unnecessary-value-p
   ++mesh_generation_;
   level_triangles_.clear();
   levels_note_.clear();
-  interactive_quality_.reset(0, still_samples_);
+  interactive_quality_.reset(0, still_samples_, mesh.triangle_count());
   lod_builder_.cancel();
   bounds_ = mesh.bounds;
   pivot_ = bounds_.center;
@@ -80,7 +80,7 @@ void Viewer::apply_levels(InteractionMesh prepared) {
   for (int i = 1; i <= gpu_mesh_.level_count(); ++i) level_triangles_.push_back(gpu_mesh_.triangle_count(i));
   levels_note_ = levels.note;
   ++mesh_generation_;
-  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_);
+  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_, gpu_mesh_.triangle_count());
   dirty_ = true;  // the panels show the levels
 }
 
@@ -90,7 +90,7 @@ void Viewer::wait_for_levels() {
 
 void Viewer::set_still_samples(int samples) {
   still_samples_ = samples > 1 ? samples : 0;
-  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_);
+  interactive_quality_.reset(gpu_mesh_.level_count(), still_samples_, gpu_mesh_.triangle_count());
   if (!automatic_quality_) quality_ = interactive_quality_.still();
 }
 
@@ -312,18 +312,7 @@ void Viewer::advance(double t_s) {
     dirty_ = true;
   }
   update_view_geometry();
-  trackball_.update(t_s);
-  // A damped spin whose whole remaining travel moves the ball's rim less than half a pixel is over: the
-  // trackball would turn it on for seconds more, invisibly, and the still frame waits for it.
-  if (trackball_.spinning() && !trackball_.dragging()) {
-    const TrackballSettings& s = trackball_.settings();
-    const double rim_px_s =
-        trackball_.spin_speed_rad_s() * std::max(trackball_.ball().radius_px.x, trackball_.ball().radius_px.y);
-    if (s.spin_half_life_s > 0.0f && rim_px_s * s.spin_half_life_s / std::log(2.0) < 0.5) {
-      trackball_.cancel();  // not dragging: stops the spin, nothing else
-      dirty_ = true;
-    }
-  }
+  trackball_.update(t_s);  // a spin slower than a pixel a frame at the rim ends there (spin.h)
 
   AxisDemoSettings& demo = settings_.axis_demo;
   if (demo.enabled && demo.animate) {
@@ -345,7 +334,11 @@ void Viewer::update_view_geometry() {
 }
 
 FrameQuality Viewer::automatic_frame_quality(double t_s) const {
-  if (settings_.interactive_frames && in_motion(t_s)) return interactive_quality_.interactive();
+  // A comparison playing (its copies replace the model, nothing else moves) keeps the still picture: the
+  // copies' detail is what it shows.
+  const bool comparison_playing = hide_model_ && !trackball_.dragging() && !trackball_.spinning() &&
+                                  !trackball_.snapping() && t_s - last_motion_s_ >= still_delay_s;
+  if (settings_.interactive_frames && in_motion(t_s) && !comparison_playing) return interactive_quality_.interactive();
   // Progressive: after an interactive frame that was not the full picture (a simplified level, fewer
   // samples, a smaller scale) the still frame comes in two, the full mesh at full resolution without
   // multisampling first (a third of the time at 1M triangles), antialiased in the next frame. Decided

@@ -221,7 +221,8 @@ TEST_F(FrameLayers, TheMultisampledStillFrameIsTheHeadlessPictureAntialiased) {
 }
 
 TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsampledThenAntialiased) {
-  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  // Large enough to drop resolution too (a small model's interactive frame keeps it: frame_quality.h).
+  viewer_.set_model(make_uv_sphere(InteractiveQuality::kReduceResolutionFromTriangles), "sphere", {}, {});
   viewer_.settings().show_panels = false;
   viewer_.settings().shading = Shading::flat;
   viewer_.set_still_samples(4);
@@ -305,7 +306,9 @@ TEST_F(FrameLayers, AStillFrameInPiecesFinishedIsTheStillFrameDrawnWholeAndUntil
 }
 
 TEST_F(FrameLayers, AStillFrameInPiecesIsAbandonedByInputThatChangesThePicture) {
-  viewer_.set_model(make_aircraft(), "aircraft", {}, {});
+  // A model big enough that its interactive frames differ from the still one (a small one keeps its
+  // resolution: frame_quality.h).
+  viewer_.set_model(make_uv_sphere(InteractiveQuality::kReduceResolutionFromTriangles), "sphere", {}, {});
   viewer_.settings().show_panels = false;
   viewer_.settings().shading = Shading::flat;
   viewer_.set_still_samples(4);

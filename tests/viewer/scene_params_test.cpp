@@ -98,22 +98,43 @@ TEST(SceneParams, TheModelIsShownOnItsFrameAndTheFileCamerasAxesLightIt) {
   expect_near(behind.model.light_dir_world, {-l.x, l.y, -l.z});
 }
 
-TEST(SceneParams, GhostsSideBySideAreTurnedShrunkAndMovedAboutThePivot) {
+// Where a point lands on screen, in normalised device coordinates (x, y).
+glm::vec2 ndc(const glm::mat4& projection, const glm::mat4& view, glm::vec3 v) {
+  const glm::vec4 c = projection * view * glm::vec4(v, 1.0f);
+  return glm::vec2(c) / c.w;
+}
+
+TEST(SceneParams, GhostsSideBySideAreTurnedShrunkAndSeenFromInFrontInTheirCells) {
   SceneState s = front_state();
   s.pivot = {0.0f, 1.0f, 0.0f};
   s.orientation = turn_deg(30.0f, {1.0f, 0.0f, 0.0f});  // the model's own turn does not reach the ghosts
   const std::vector<GhostCopy> ghosts = {{turn_deg(90.0f, {0.0f, 0.0f, 1.0f}), {2.0f, 0.0f, 0.0f}, 0.5f},
-                                         {glm::quat(1.0f, 0.0f, 0.0f, 0.0f), {-2.0f, 0.0f, 0.0f}, 0.5f}};
+                                         {glm::quat(1.0f, 0.0f, 0.0f, 0.0f), {-2.0f, 1.5f, 0.0f}, 0.5f}};
   s.ghosts = &ghosts;
   s.hide_model = true;  // the comparison strips replace the model
   const SceneDrawParams p = compute(s);
   EXPECT_FALSE(p.draws_model);
   ASSERT_EQ(p.ghosts.size(), 2u);
-  // The first ghost: +x about the pivot turns to +y, shrinks to half, moves 2 to the right; as the camera
-  // sees it, the same as the point (2, 1.5, 0) seen straight.
+  const glm::mat4& P = s.camera.projection;
+  const glm::mat4& V = s.camera.view;
+  // Each ghost's pivot lands where pivot + offset does: the centre of its cell.
+  for (std::size_t i = 0; i < ghosts.size(); ++i) {
+    const glm::vec2 centre = ndc(p.ghosts[i].projection, p.ghosts[i].view, turned(p.ghosts[i], s.pivot));
+    const glm::vec2 cell = ndc(P, V, s.pivot + ghosts[i].offset);
+    EXPECT_NEAR(centre.x, cell.x, 1e-5f);
+    EXPECT_NEAR(centre.y, cell.y, 1e-5f);
+  }
+  // Around that centre, each looks as the copy at the pivot looks around the pivot, from straight in front:
+  // the first's tip +x turned to +y and halved, the second's halved only (whatever its row).
   const glm::vec3 tip = s.pivot + glm::vec3(1.0f, 0.0f, 0.0f);
-  expect_near(through(p.ghosts[0].view, turned(p.ghosts[0], tip)), through(s.camera.view, {2.0f, 1.5f, 0.0f}));
-  expect_near(through(p.ghosts[1].view, turned(p.ghosts[1], tip)), through(s.camera.view, {-1.5f, 1.0f, 0.0f}));
+  const glm::vec3 seen[] = {s.pivot + glm::vec3(0.0f, 0.5f, 0.0f), s.pivot + glm::vec3(0.5f, 0.0f, 0.0f)};
+  for (std::size_t i = 0; i < ghosts.size(); ++i) {
+    const glm::vec2 from_centre = ndc(p.ghosts[i].projection, p.ghosts[i].view, turned(p.ghosts[i], tip)) -
+                                  ndc(P, V, s.pivot + ghosts[i].offset);
+    const glm::vec2 at_pivot = ndc(P, V, seen[i]) - ndc(P, V, s.pivot);
+    EXPECT_NEAR(from_centre.x, at_pivot.x, 1e-5f) << "ghost " << i;
+    EXPECT_NEAR(from_centre.y, at_pivot.y, 1e-5f) << "ghost " << i;
+  }
   EXPECT_EQ(p.ghosts[1].axis_rotation, glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
 }
 
