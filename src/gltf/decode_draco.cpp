@@ -9,11 +9,11 @@
 #include "gltf/accessor_reader.h"
 #include "gltf/draco_header.h"
 #include "gltf/extension_value.h"
+#include "gltf/message_number.h"
+#include "gltf/primitive_mode.h"
 
 namespace qv {
 namespace {
-
-std::string str(std::uint64_t value) { return std::to_string(value); }
 
 // What a stream may declare per byte of itself. A regular grid of 8 million triangles compressed as hard
 // as libdraco 1.5 can (speed 0, 11-bit positions) is 69 triangles per byte, a 2-bit one 500; real meshes
@@ -72,7 +72,7 @@ class DracoDecoder {
       return refuse("bufferView is missing or does not exist");
     }
     if (!ext.Has("attributes") || !ext.Get("attributes").IsObject()) return refuse("attributes is missing");
-    if (primitive->mode != -1 && primitive->mode != TINYGLTF_MODE_TRIANGLES) {
+    if (primitive->mode != -1 && primitive->mode != kModeTriangles) {
       return refuse("mode " + std::to_string(primitive->mode) + " is not TRIANGLES");
     }
     if (primitive->indices < 0 || size_t(primitive->indices) >= model_.accessors.size()) {
@@ -190,7 +190,7 @@ class DracoDecoder {
         primitive->attributes[p.semantic] = new_index;
       }
     }
-    primitive->mode = TINYGLTF_MODE_TRIANGLES;
+    primitive->mode = kModeTriangles;
     return true;
   }
 

@@ -6,11 +6,10 @@
 #include <meshoptimizer.h>
 
 #include "gltf/extension_value.h"
+#include "gltf/message_number.h"
 
 namespace qv {
 namespace {
-
-std::string str(std::uint64_t value) { return std::to_string(value); }
 
 // "meshes[0].primitives[1].attributes.NORMAL" for the first primitive reading each bufferView.
 std::map<int, std::string> first_readers(const tinygltf::Model& model) {

@@ -7,11 +7,10 @@
 #include <glm/matrix.hpp>
 
 #include "gltf/generate_normals.h"
+#include "gltf/message_number.h"
 
 namespace qv {
 namespace {
-
-std::string str(std::uint64_t value) { return std::to_string(value); }
 
 // Appends a submesh, or extends the last one when it continues it with the same material.
 void add_run(std::vector<Submesh>* runs, std::uint32_t first, std::uint32_t count, int material) {

@@ -7,13 +7,12 @@
 
 #include "gltf/decode_texture.h"
 #include "gltf/extension_value.h"
+#include "gltf/message_number.h"
 #include "gltf/texture_transform.h"
 #include "gltf/validate_model.h"
 
 namespace qv {
 namespace {
-
-std::string str(std::uint64_t value) { return std::to_string(value); }
 
 // "drawn untextured" when the base colour is lost, "drawn without it" for the other maps.
 std::string consequence(const std::string& where) {

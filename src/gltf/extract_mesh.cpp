@@ -11,11 +11,10 @@
 
 #include "gltf/extract_lines.h"
 #include "gltf/generate_normals.h"
+#include "gltf/message_number.h"
 
 namespace qv {
 namespace {
-
-std::string str(std::uint64_t value) { return std::to_string(value); }
 
 bool cancelled(const LoadOptions& options) { return options.cancel && options.cancel->load(); }
 

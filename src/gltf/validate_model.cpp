@@ -1,20 +1,29 @@
+// validate_model.cpp: one Validator, one pass over the document in the order the checks depend on
+// (bufferViews, accessors, meshes, materials, nodes, the drawn scene's totals), its sections marked.
+// Over 500 lines on purpose: every section reads and extends the same state (the plan so far, the
+// quantization flag, the first error), which a split into files would have to hand around in public.
 #include "gltf/validate_model.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "gltf/document_precheck.h"
+#include "gltf/message_number.h"
 #include "gltf/node_transform.h"
 
 namespace qv {
 namespace {
 
+static_assert(kModePoints == TINYGLTF_MODE_POINTS && kModeLines == TINYGLTF_MODE_LINE &&
+                  kModeLineLoop == TINYGLTF_MODE_LINE_LOOP && kModeLineStrip == TINYGLTF_MODE_LINE_STRIP &&
+                  kModeTriangles == TINYGLTF_MODE_TRIANGLES && kModeTriangleStrip == TINYGLTF_MODE_TRIANGLE_STRIP &&
+                  kModeTriangleFan == TINYGLTF_MODE_TRIANGLE_FAN,
+              "glTF's primitive modes as tinygltf numbers them");
+
 // u32 indices address at most 2^32 vertices; no accessor can usefully be longer.
 constexpr std::uint64_t kMaxElements = 1ull << 32;
 // Primitive instances in the drawn scene (each costs a pass of the loaders' loops, even when skipped).
 constexpr std::uint64_t kMaxPrimitiveInstances = 16ull << 20;
-
-std::string str(std::uint64_t value) { return std::to_string(value); }
 
 bool add_overflows(std::uint64_t a, std::uint64_t b, std::uint64_t* sum) { return __builtin_add_overflow(a, b, sum); }
 bool mul_overflows(std::uint64_t a, std::uint64_t b, std::uint64_t* product) {

@@ -20,18 +20,9 @@
 #include "error/error.h"
 #include "gltf/accessor_reader.h"
 #include "gltf/load_options.h"
+#include "gltf/primitive_mode.h"
 
 namespace qv {
-
-enum : int {
-  kModePoints = 0,
-  kModeLines = 1,
-  kModeLineLoop = 2,
-  kModeLineStrip = 3,
-  kModeTriangles = 4,
-  kModeTriangleStrip = 5,
-  kModeTriangleFan = 6,
-};
 
 struct PrimitivePlan {
   std::string where;  // "meshes[0].primitives[1]"

@@ -15,6 +15,7 @@
 #include <glm/common.hpp>
 
 #include "fileio/atomic_file.h"
+#include "gltf/primitive_mode.h"
 
 namespace qv {
 namespace {
@@ -121,7 +122,7 @@ tinygltf::Model build_model(const MeshData& mesh) {
   model.buffers.emplace_back();
 
   tinygltf::Primitive shared;
-  shared.mode = TINYGLTF_MODE_TRIANGLES;
+  shared.mode = kModeTriangles;
   {
     const int view = append_view(model, mesh.positions, kArrayBuffer);
     const int accessor =

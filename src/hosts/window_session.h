@@ -1,7 +1,10 @@
-// window_session.h: the interactive viewer's options and the session main.cpp's recipe drives: it passes each
-// window event to Viewer::handle (recording it when asked), runs the panels, and carries out what the
-// viewer asks of the host (quit, screenshots, recording, the title). Everything here is reachable from
-// tests; main.cpp holds only the order of the steps.
+// window_session.h: the window's session, which main.cpp's recipe drives, and its options (WindowOptions,
+// parsed by cli/window_options.h). It passes each window event to Viewer::handle (recording it when asked),
+// runs the panels, decides when a frame is drawn (an idle window waits for input and draws nothing),
+// measures the frames (FrameReport), tells the viewer whether the back buffer kept the last frame, carries
+// out what the viewer asks of the host (quit, screenshots, recording, the title) and at the end writes
+// --record, --state-out and --screenshot-on-exit together. Everything here is reachable from tests;
+// main.cpp holds only the order of the steps.
 #pragma once
 
 #include <ostream>

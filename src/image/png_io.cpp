@@ -11,6 +11,7 @@
 
 #include "fileio/atomic_file.h"
 #include "fileio/regular_file.h"
+#include "image/render_size.h"
 #include "text/printable.h"
 
 #include <stb_image.h>
@@ -180,10 +181,10 @@ Expected<Image> read_png(const std::string& path) {
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
     return fail(ErrorKind::bad_input, "PNG " + quoted(path) + " is corrupt: " + stb_reason());
   }
-  if (width <= 0 || height <= 0 || width > max_png_side_px || height > max_png_side_px) {
+  if (width <= 0 || height <= 0 || width > k_max_render_side || height > k_max_render_side) {
     return fail(ErrorKind::bad_input, "PNG " + quoted(path) + " has an unsupported size " + std::to_string(width) +
                                           "x" + std::to_string(height) + " (at most " +
-                                          std::to_string(max_png_side_px) + " per side)");
+                                          std::to_string(k_max_render_side) + " per side)");
   }
   stbi_uc* pixels = stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4);
   if (!pixels) {

@@ -1,6 +1,7 @@
 // png_io.h: PNG files to and from Image (RGBA8, rows top to bottom). Reading accepts any PNG that stb_image
 // decodes (grey, palette, 16-bit, with or without alpha) and converts it to RGBA8; anything else gives a
-// one-line error sentence naming the file: missing file, not a PNG, truncated or corrupt, too large.
+// one-line error sentence naming the file: missing file, not a PNG, truncated or corrupt, too large (more
+// than the render cap, render_size.h, per side).
 // Writing always stores 8-bit RGBA, so write_png then read_png gives back the same bytes.
 #pragma once
 
@@ -10,9 +11,6 @@
 #include "image/image.h"
 
 namespace qv {
-
-// Largest width or height read_png accepts; a bigger header is treated as corrupt user data.
-inline constexpr int max_png_side_px = 16384;
 
 // Writes `image` as an 8-bit RGBA PNG. A cannot_write error if the image is invalid (see is_valid) or the
 // file cannot be written (missing folder, no permission, disk full). The folder is not created.

@@ -162,10 +162,6 @@ EulerAngles quat_to_euler(const glm::dquat& q_in, const EulerConvention& convent
   return out;
 }
 
-EulerAngles matrix_to_euler(const glm::dmat3& r, const EulerConvention& convention) {
-  return quat_to_euler(matrix_to_quat(r), convention);
-}
-
 EulerAnglesF quat_to_euler(const glm::quat& q, const EulerConvention& convention) {
   EulerAngles angles = quat_to_euler(glm::dquat(q), convention);
   return {glm::vec3(angles.angles_rad), angles.gimbal_lock};

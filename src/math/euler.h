@@ -82,7 +82,6 @@ double gimbal_margin_rad(double middle_rad, const EulerConvention& convention);
 // to Euler angles conversion: a direct, general and computationally efficient method", PLoS ONE 17(11),
 // 2022, the algorithm scipy >= 1.11 uses). euler_to_quat(result) == +-q for every q and convention.
 EulerAngles quat_to_euler(const glm::dquat& q, const EulerConvention& convention);
-EulerAngles matrix_to_euler(const glm::dmat3& r, const EulerConvention& convention);
 
 struct EulerAnglesF {
   glm::vec3 angles_rad{0.0f};

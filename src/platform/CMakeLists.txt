@@ -2,4 +2,4 @@
 # opened at run time, so the windowed process never loads it).
 quatview_module(platform)
 target_include_directories(platform PRIVATE ${OSMESA_INCLUDE_DIR})
-target_link_libraries(platform PUBLIC input render PRIVATE fileio glfw ${CMAKE_DL_LIBS})
+target_link_libraries(platform PUBLIC input render PRIVATE image fileio glfw ${CMAKE_DL_LIBS})

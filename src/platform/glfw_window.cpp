@@ -197,7 +197,6 @@ bool GlfwWindow::take_refresh_request() {
   refresh_requested_ = false;
   return requested;
 }
-void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 int GlfwWindow::back_buffer_age() const { return qv::back_buffer_age(window_); }
 
 void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }

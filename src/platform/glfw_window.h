@@ -38,7 +38,6 @@ class GlfwWindow {
   bool should_close() const;
   // True once after the window system asked for the picture again (the window was mapped or uncovered).
   bool take_refresh_request();
-  void request_close();
   void swap_buffers();
   // How many frames old the back buffer is now (platform/back_buffer_age.h): 1 = it holds the last frame.
   int back_buffer_age() const;

@@ -12,6 +12,7 @@
 // osmesa.h brings Mesa's <GL/gl.h> for its types; no GL function is called here (render loads them).
 #include <GL/osmesa.h>
 
+#include "image/render_size.h"
 #include "render/gl_loader.h"
 
 namespace qv {
@@ -121,9 +122,10 @@ Expected<std::unique_ptr<OsmesaContext>> OsmesaContext::create(int width, int he
 }
 
 Expected<void> OsmesaContext::resize(int width, int height) {
-  if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
-    return fail(ErrorKind::bad_input, "image size must be between 1x1 and 16384x16384, got " + std::to_string(width) +
-                                          "x" + std::to_string(height));
+  if (width <= 0 || height <= 0 || width > k_max_render_side || height > k_max_render_side) {
+    const std::string side = std::to_string(k_max_render_side);
+    return fail(ErrorKind::bad_input, "image size must be between 1x1 and " + side + "x" + side + ", got " +
+                                          std::to_string(width) + "x" + std::to_string(height));
   }
   if (Expected<void> reserved = reserve_for_picture(width, height); !reserved) return reserved;
   // The context keeps drawing into the old buffer until MakeCurrent succeeds, so swap only then.

@@ -20,6 +20,7 @@
 #include <glm/vec4.hpp>
 
 #include "error/error.h"
+#include "image/render_size.h"
 #include "input/input_event.h"
 #include "trackball/trackball_settings.h"
 
@@ -87,9 +88,9 @@ struct EventScript {
   double end_time_s() const { return events.empty() ? 0.0 : events.back().t_s; }
 };
 
-// The largest window a script may describe, per side; it must also pass check_render_size (render_size.h:
-// at most 2^26 pixels), so a 52-byte script cannot ask for a 16384 x 16384 render.
-constexpr int max_script_window_side = 16384;
+// The largest window a script may describe, per side: the render cap's side; it must also pass
+// check_render_size (at most 2^26 pixels), so a 52-byte script cannot ask for a 16384 x 16384 render.
+constexpr int max_script_window_side = k_max_render_side;
 
 // Parses JSON Lines text (blank lines allowed). Checks event names, field names and types, key and
 // modifier names, value ranges, that t never decreases, that presses and releases of each button pair

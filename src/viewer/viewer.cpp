@@ -35,16 +35,6 @@ Expected<void> Viewer::init_gl() {
 
 // --- Model ---
 
-Expected<void> Viewer::open_model_now(const std::string& path) {
-  Expected<LoadedModel> result = load_model(path);
-  if (!result) {
-    set_status(result.error().message);
-    return fail(result.error());
-  }
-  apply_model_result(std::move(result), path);
-  return {};
-}
-
 void Viewer::open_model(const std::string& path) {
   loader_.start(path);
   set_status("loading " + path);

@@ -55,8 +55,6 @@ class Viewer {
   Expected<void> init_gl();
 
   // --- Model ---
-  // Synchronous (headless); on failure the current model stays and the error is returned.
-  Expected<void> open_model_now(const std::string& path);
   // Asynchronous (window): frame() picks the result up; the current model stays until it arrives.
   void open_model(const std::string& path);
   // Uploads the mesh when GL is ready (init_gl first); without GL (logic tests) only its bounds count.

@@ -15,9 +15,16 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS cli
                      ENVIRONMENT "QUATVIEW_GL_CHECKS=1;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config" DISCOVERY_TIMEOUT 60)
 
 # The subcommands called in-process, with their streams captured.
+# One file per `quatview rotation` subcommand, as src/cli/rotation_*.cpp; rotation_lecture_test.cpp holds the
+# lecture's worked examples across them.
 add_executable(cli_command_tests ${CMAKE_CURRENT_SOURCE_DIR}/generate_command_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/info_command_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rotation_command_test.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/asset_paths_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rotation_lecture_test.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/info_command_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/asset_paths_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/rotation_command_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rotation_convert_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/rotation_compose_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rotation_apply_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/rotation_interpolate_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/rotation_about_axis_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/rotation_change_basis_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rotation_flops_test.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/rotation_lecture_test.cpp)
 target_link_libraries(cli_command_tests PRIVATE cli GTest::gtest_main)
 target_compile_definitions(cli_command_tests PRIVATE QUATVIEW_DATA_FROM_BIN="${QUATVIEW_DATA_FROM_BIN}")
 gtest_discover_tests(cli_command_tests PROPERTIES LABELS cli)

@@ -42,6 +42,15 @@ inline std::vector<double> numbers(const JsonValue* v) {
   return out;
 }
 
+// A matrix member ([[...], [...], [...]]) as its rows of numbers.
+inline std::vector<std::vector<double>> rows(const JsonValue* v) {
+  std::vector<std::vector<double>> out;
+  if (v && v->is_array()) {
+    for (const JsonValue& row : v->array) out.push_back(numbers(&row));
+  }
+  return out;
+}
+
 // A [w, x, y, z] member as a quaternion (NaN when missing, so a test comparing it fails).
 inline glm::dquat quat_at(const JsonValue& v, const char* key) {
   std::vector<double> q = numbers(v.find(key));

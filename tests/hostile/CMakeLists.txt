@@ -2,7 +2,7 @@
 # devices, FIFOs and symlinks; writes that fail or are killed; huge, endless and hostile inputs; full and
 # closed stdout. Every run has a timeout and its peak memory is measured (wait4), so a hang or a blow-up
 # fails the test instead of stalling ctest.
-add_executable(hostile_cli_tests hostile_cli_test.cpp hostile_outputs_test.cpp hostile_signals_test.cpp run_process.cpp)
+add_executable(hostile_cli_tests hostile_cli_test.cpp hostile_inputs_test.cpp hostile_exits_test.cpp hostile_outputs_test.cpp hostile_signals_test.cpp run_process.cpp)
 target_include_directories(hostile_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/image)
 find_package(Threads REQUIRED)
 target_link_libraries(hostile_cli_tests PRIVATE image gltf Threads::Threads GTest::gtest_main)

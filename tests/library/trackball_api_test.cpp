@@ -1,7 +1,7 @@
 // The public quatview::trackball API (include/quatview/trackball.h) as a program sees it: the window
 // convention (y down), the literature's drag angles (Shoemake: centre to rim is 180 degrees on the
-// arcball, 90 on the sphere), the camera frame, frame-rate independent spin, cancel, undo, copies, bad
-// settings, and that no input makes a NaN.
+// arcball, 90 on the sphere), the ball's centre, the camera frame, frame-rate independent spin, cancel, undo, copies,
+// bad settings, and that no input makes a NaN.
 #include <quatview/trackball.h>
 
 #include <cmath>
@@ -55,6 +55,16 @@ TEST(TrackballApi, ShoemakesCentreToRimAngles) {
   EXPECT_NEAR(angle_of(single.orientation()), k_pi / 2, 1e-3);
   EXPECT_EQ(single.ball().radius_px, glm::vec2(240.0f));
   EXPECT_EQ(single.ball().center_px, glm::vec2(400.0f, 300.0f));
+}
+
+TEST(TrackballApi, TheBallCentreFollowsAPointUntilTheWindowCentreIsAskedBack) {
+  qv::VirtualTrackball trackball = make();
+  trackball.set_ball_center({100.0f, 120.0f});  // e.g. the projected model centre
+  EXPECT_EQ(trackball.ball().center_px, glm::vec2(100.0f, 120.0f));
+  trackball.set_viewport({1000.0f, 700.0f});  // a resize keeps the chosen centre
+  EXPECT_EQ(trackball.ball().center_px, glm::vec2(100.0f, 120.0f));
+  trackball.use_window_center();
+  EXPECT_EQ(trackball.ball().center_px, glm::vec2(500.0f, 350.0f));
 }
 
 TEST(TrackballApi, TheCameraRotationTurnsTheDragAxisIntoTheWorld) {

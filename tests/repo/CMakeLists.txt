@@ -23,3 +23,7 @@ set_tests_properties(repo.gl_boundary PROPERTIES LABELS repo)
 add_test(NAME repo.inputs_through_fileio
          COMMAND ${QUATVIEW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inputs_through_fileio_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(repo.inputs_through_fileio PROPERTIES LABELS repo)
+# The README's module table names exactly the modules each src/ folder links.
+add_test(NAME repo.module_table
+         COMMAND ${QUATVIEW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/module_table_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo.module_table PROPERTIES LABELS repo)
