@@ -18,7 +18,6 @@
 #include "hosts/window_session.h"
 #include "platform/glfw_window.h"
 #include "text/printable.h"
-#include "ui/panel_settings_ini.h"
 #include "viewer/viewer.h"
 
 namespace {
@@ -82,7 +81,7 @@ int run_window(int argc, char** argv) {
   viewer.settings().content_scale = ui_scale >= 1.5f ? 2.0f : 1.0f;
   // The settings (imgui.ini in the settings folder) are read before the first NewFrame, through the
   // panels' handler, so windows and panel choices start as they were left.
-  qv::register_panel_settings_handler(&viewer.panel_state(), &viewer.settings().axis_demo);
+  ui.register_panel_settings(&viewer.panel_state(), &viewer.settings().axis_demo);
   settings.load(std::cerr);
   viewer.open_model(model);  // on a worker thread: the window stays responsive while a big file loads
 

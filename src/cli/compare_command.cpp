@@ -92,7 +92,7 @@ int run_compare_command(const std::vector<std::string>& args, std::ostream& out,
       return 3;
     }
   }
-  return exit_code_differs;
+  return kExitCodeDiffers;
 }
 
 }  // namespace qv

@@ -102,7 +102,7 @@ int run_generate_command(const std::vector<std::string>& args, std::ostream& out
     err << "quatview generate: " << printable(written.error().message, 1024) << "\n";
     return 3;
   }
-  out << "wrote " << printable(output, k_printable_path_bytes) << ": " << shape << ", " << mesh.triangle_count()
+  out << "wrote " << printable(output, kPrintablePathBytes) << ": " << shape << ", " << mesh.triangle_count()
       << " triangles, " << mesh.positions.size() << " vertices, " << mesh.materials.size() << " materials, "
       << bytes.size() << " bytes\n";
   return 0;

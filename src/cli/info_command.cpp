@@ -142,7 +142,7 @@ void print_json(const std::string& path, const LoadedModel& result, const LodSet
 void print_text(const std::string& path, const LoadedModel& result, const LodSet& lod, std::ostream& out) {
   const ModelSummary& s = result.summary;
   const Bounds& bounds = result.mesh.bounds;
-  out << "model:        " << printable(path, k_printable_path_bytes) << " (" << s.container
+  out << "model:        " << printable(path, kPrintablePathBytes) << " (" << s.container
       << (s.generator.empty() ? "" : ", " + printable(s.generator)) << ")\n";
   out << "scenes:       " << s.scene_count;
   if (s.drawn_scene >= 0) out << " (drawing scene " << s.drawn_scene << ")";

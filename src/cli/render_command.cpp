@@ -132,8 +132,8 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   if (const std::string* v = given.value("--size")) {
     const std::optional<glm::ivec2> size = parse_size(*v);
     if (!size) {
-      return usage_error(err, "--size takes WxH, at most " + std::to_string(k_max_render_side) + " per side and " +
-                                  std::to_string(k_max_render_pixels) + " pixels (2^26), got " + quoted_printable(*v));
+      return usage_error(err, "--size takes WxH, at most " + std::to_string(kMaxRenderSide) + " per side and " +
+                                  std::to_string(kMaxRenderPixels) + " pixels (2^26), got " + quoted_printable(*v));
     }
     a.size = *size;
     a.size_given = true;
@@ -256,7 +256,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   if (written && !a.state_out.empty()) written = files.add(a.state_out, picture->state_json, "STATE.json");
   if (written) written = files.commit();
   if (!written) return output_error(err, written.error().message);
-  out << printable(a.output, k_printable_path_bytes) << "\n";
+  out << printable(a.output, kPrintablePathBytes) << "\n";
   return 0;
 }
 

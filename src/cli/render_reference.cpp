@@ -62,7 +62,7 @@ const std::vector<OptionSpec>& render_reference_options() {
 
 std::string render_reference_help() {
   char tolerance[64];
-  std::snprintf(tolerance, sizeof tolerance, "%g", default_trace_tolerance_deg);
+  std::snprintf(tolerance, sizeof tolerance, "%g", kDefaultTraceToleranceDeg);
   return comparison_help() +
          "\n"
          "A trace matches its reference when every sample is of the same script line (t and event), has the\n"
@@ -181,9 +181,9 @@ int finish_render_reference(const RenderReference& r, const LoadedReferences& lo
   } else {
     if (compared) out << "reference " << quoted_printable(r.reference) << ": " << compared->summary << "\n";
     if (traced) out << "reference trace " << quoted_printable(r.reference_trace) << ": " << traced->summary << "\n";
-    for (const std::string& path : written) out << printable(path, k_printable_path_bytes) << "\n";
+    for (const std::string& path : written) out << printable(path, kPrintablePathBytes) << "\n";
   }
-  return differs ? exit_code_differs : 0;
+  return differs ? kExitCodeDiffers : 0;
 }
 
 }  // namespace qv

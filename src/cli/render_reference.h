@@ -33,7 +33,7 @@ struct RenderReference {
   std::string reference_trace;  // --reference-trace REF.jsonl
   bool json = false;
   CompareTolerance tolerance;
-  double trace_tolerance_deg = default_trace_tolerance_deg;
+  double trace_tolerance_deg = kDefaultTraceToleranceDeg;
 
   bool compares() const { return !reference.empty() || !reference_trace.empty(); }
   bool needs_trace() const { return !trace.empty() || !reference_trace.empty(); }

@@ -13,7 +13,7 @@
 namespace qv {
 namespace {
 
-constexpr const char* k_placeholder = "{frame";
+constexpr const char* kPlaceholder = "{frame";
 
 int report(std::ostream& err, const Error& error) {
   err << "quatview render: " << printable(error.message, 1024) << "\n";
@@ -36,7 +36,7 @@ std::string render_sequence_help() {
   return "With --every or --turntable, -o is a pattern: {frame} becomes the picture's number from 0 and\n"
          "{frame:04} the number padded with zeros to 4 digits (any width 1 to 9): -o 'out_{frame:04}.png'\n"
          "writes out_0000.png, out_0001.png, ...; exactly one placeholder, at most " +
-         std::to_string(max_sequence_pictures) +
+         std::to_string(kMaxSequencePictures) +
          " pictures. No name may be an\n"
          "input or another output. The pictures are written together: all of them, or none when the\n"
          "command fails.\n";
@@ -47,7 +47,7 @@ Expected<FramePattern> parse_frame_pattern(const std::string& pattern) {
     return fail(ErrorKind::bad_input, "-o " + quoted_printable(pattern) + ": " + why +
                                           " (a sequence needs a pattern such as 'out_{frame:04}.png')");
   };
-  const std::size_t at = pattern.find(k_placeholder);
+  const std::size_t at = pattern.find(kPlaceholder);
   if (at == std::string::npos) return bad("no {frame} in the pattern");
   const std::size_t close = pattern.find('}', at);
   if (close == std::string::npos) return bad("{frame is not closed");
@@ -87,9 +87,9 @@ Expected<std::optional<RenderSequence>> parse_render_sequence(const ParsedArgume
   } else {
     char* end = nullptr;
     const long n = std::strtol(turntable->c_str(), &end, 10);
-    if (turntable->empty() || *end != '\0' || n < 1 || n > max_sequence_pictures)
-      return bad("--turntable takes a number of pictures from 1 to " + std::to_string(max_sequence_pictures) +
-                 ", got " + quoted_printable(*turntable));
+    if (turntable->empty() || *end != '\0' || n < 1 || n > kMaxSequencePictures)
+      return bad("--turntable takes a number of pictures from 1 to " + std::to_string(kMaxSequencePictures) + ", got " +
+                 quoted_printable(*turntable));
     s.turntable = static_cast<int>(n);
   }
   if (output.empty()) return bad("missing -o PATTERN (e.g. -o 'out_{frame:04}.png')");
@@ -108,11 +108,11 @@ Expected<std::vector<std::string>> sequence_paths(const RenderSequence& sequence
     const Expected<EventScript> script = read_event_script_file(script_path);
     if (!script) return fail(script.error());
     count = pause_count(script->end_time_s(), sequence.every_ms / 1000.0);
-    if (count > static_cast<std::size_t>(max_sequence_pictures)) {
+    if (count > static_cast<std::size_t>(kMaxSequencePictures)) {
       char why[200];
       std::snprintf(why, sizeof why,
                     "--every %g over the script's %g s would write %zu pictures, more than the maximum of %d",
-                    sequence.every_ms, script->end_time_s(), count, max_sequence_pictures);
+                    sequence.every_ms, script->end_time_s(), count, kMaxSequencePictures);
       return fail(ErrorKind::bad_input, why);
     }
   }
@@ -152,7 +152,7 @@ int run_render_sequence(const RenderSequence& sequence, const std::vector<std::s
     if (Expected<void> added = files.add(state_out, drawn->state_json, "STATE.json"); !added)
       return report(err, added.error());
   if (Expected<void> committed = files.commit(); !committed) return report(err, committed.error());
-  for (const std::string& path : paths) out << printable(path, k_printable_path_bytes) << "\n";
+  for (const std::string& path : paths) out << printable(path, kPrintablePathBytes) << "\n";
   return 0;
 }
 

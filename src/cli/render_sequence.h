@@ -4,7 +4,7 @@
 //   --turntable N   N pictures of a full turn about the view's up axis, picture k turned by 360° k / N.
 // -o is then a pattern: "{frame}" becomes the picture's number from 0, "{frame:0W}" the number padded with
 // zeros to W digits (W from 1 to 9), e.g. 'out_{frame:04}.png' -> out_0000.png, out_0001.png, ...; exactly
-// one placeholder, anywhere in the path. At most max_sequence_pictures pictures. Every name is checked
+// one placeholder, anywhere in the path. At most kMaxSequencePictures pictures. Every name is checked
 // against the inputs and the other outputs before anything is drawn, and the set is committed together
 // (fileio/atomic_file_set.h): complete, or the command fails and no file is changed.
 #pragma once
@@ -20,7 +20,7 @@
 
 namespace qv {
 
-constexpr int max_sequence_pictures = 1000;
+constexpr int kMaxSequencePictures = 1000;
 
 // The render options this file handles, for the render command's table (and so its --help).
 const std::vector<OptionSpec>& render_sequence_options();

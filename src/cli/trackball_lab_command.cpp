@@ -14,9 +14,9 @@
 namespace qv {
 namespace {
 
-constexpr float k_default_size = 0.4f;
-constexpr float k_default_radius = 0.8f;
-constexpr int k_default_picture_px = 256;
+constexpr float kDefaultSize = 0.4f;
+constexpr float kDefaultRadius = 0.8f;
+constexpr int kDefaultPicturePx = 256;
 
 const ArgumentSpec& lab_arguments() {
   static const ArgumentSpec spec{
@@ -89,12 +89,12 @@ int run_trackball_lab_command(const std::vector<std::string>& args, std::ostream
     return bad_input(err, "takes one PATH (" + std::string(named_path_choices()) +
                               ") or --script FILE (see quatview trackball-lab --help)");
   float size = 0.0f, radius = 0.0f;
-  if (!parse_fraction(given.value("--size"), k_default_size, &size))
+  if (!parse_fraction(given.value("--size"), kDefaultSize, &size))
     return bad_input(err, "--size must be a number in (0, 10], got " + quoted_printable(*given.value("--size")));
-  if (!parse_fraction(given.value("--radius"), k_default_radius, &radius))
+  if (!parse_fraction(given.value("--radius"), kDefaultRadius, &radius))
     return bad_input(err, "--radius must be a number in (0, 10], got " + quoted_printable(*given.value("--radius")));
   if (radius < 0.05f) return bad_input(err, "--radius must be at least 0.05 (the trackball's smallest ball)");
-  int picture_px = k_default_picture_px;
+  int picture_px = kDefaultPicturePx;
   if (const std::string* v = given.value("--picture-size")) {
     char* end = nullptr;
     const long n = std::strtol(v->c_str(), &end, 10);

@@ -10,10 +10,10 @@
 namespace qv {
 namespace {
 
-constexpr double k_deg_per_rad = 57.295779513082320876798154814105;
-constexpr int k_gap_px = 4;
-constexpr int k_overview_columns = 3;
-const Rgba8 k_outside{48, 48, 48, 255};
+constexpr double kDegPerRad = 57.295779513082320876798154814105;
+constexpr int kGapPx = 4;
+constexpr int kOverviewColumns = 3;
+const Rgba8 kOutside{48, 48, 48, 255};
 
 // Five stops of matplotlib's viridis (perceptually uniform, readable in grey and by most colour-blind eyes).
 Rgba8 viridis(double s) {
@@ -34,12 +34,12 @@ void blit(Image& to, const Image& from, int x0, int y0) {
 
 double heat_map_top_deg_per_px(const LabResult& result) {
   const float unit_px = 0.5f * std::min(result.path.window.x, result.path.window.y);
-  return 4.0 * k_deg_per_rad / double(result.radius_fraction * unit_px);
+  return 4.0 * kDegPerRad / double(result.radius_fraction * unit_px);
 }
 
 Image heat_map_image(const TrackballSettings& settings, glm::vec2 window, int size, double top_deg_per_px) {
   const std::vector<double> grid = angle_per_pixel_grid(settings, window, size);
-  Image image = make_image(size, size, k_outside);
+  Image image = make_image(size, size, kOutside);
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
       const double v = grid[std::size_t(y * size + x)];
@@ -58,11 +58,11 @@ std::string lab_picture_file(const LabVariant& variant) {
 Expected<std::vector<std::string>> write_lab_pictures(const LabResult& result, const std::string& out_dir,
                                                       const std::string& model_path, int size) {
   const double top = heat_map_top_deg_per_px(result);
-  const int pair_width = 2 * size + k_gap_px;
+  const int pair_width = 2 * size + kGapPx;
   const int count = int(result.variants.size());
-  const int rows = (count + k_overview_columns - 1) / k_overview_columns;
-  Image overview = make_image(k_overview_columns * (pair_width + k_gap_px) - k_gap_px,
-                              rows * (size + k_gap_px) - k_gap_px, Rgba8{0, 0, 0, 255});
+  const int rows = (count + kOverviewColumns - 1) / kOverviewColumns;
+  Image overview = make_image(kOverviewColumns * (pair_width + kGapPx) - kGapPx, rows * (size + kGapPx) - kGapPx,
+                              Rgba8{0, 0, 0, 255});
   AtomicFileSet files;
   std::vector<std::string> written;
   for (int i = 0; i < count; ++i) {
@@ -75,9 +75,8 @@ Expected<std::vector<std::string>> write_lab_pictures(const LabResult& result, c
     if (!model) return fail(model.error());
     Image pair = make_image(pair_width, size, Rgba8{0, 0, 0, 255});
     blit(pair, heat_map_image(m.variant.settings, result.path.window, size, top), 0, 0);
-    blit(pair, model->image, size + k_gap_px, 0);
-    blit(overview, pair, (i % k_overview_columns) * (pair_width + k_gap_px),
-         (i / k_overview_columns) * (size + k_gap_px));
+    blit(pair, model->image, size + kGapPx, 0);
+    blit(overview, pair, (i % kOverviewColumns) * (pair_width + kGapPx), (i / kOverviewColumns) * (size + kGapPx));
     const std::string path = out_dir + "/" + lab_picture_file(m.variant);
     Expected<std::string> png = png_bytes(pair);
     if (!png) return fail(png.error());

@@ -41,7 +41,7 @@ inline tl::unexpected<Error> fail_with_prefix(const std::string& prefix, Error e
 
 // The exit code of a comparison that ran and found a difference (`quatview compare`, `render --reference`,
 // `--reference-trace`): not an error, the answer "differs"; 2 stays bad input (a missing reference).
-constexpr int exit_code_differs = 4;
+constexpr int kExitCodeDiffers = 4;
 
 // The process exit code for an error of this kind (0 is success, never an error's).
 constexpr int exit_code_of(ErrorKind kind) {

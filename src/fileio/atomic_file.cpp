@@ -36,16 +36,16 @@ std::string cannot_write(const std::string& path, const std::string& why, const 
 
 // --- Temporaries to remove when a signal ends the process mid-write ---
 // Fixed slots of fixed size: the handler may only touch memory that needs no allocation or lock.
-constexpr int k_slots = 16;
+constexpr int kSlots = 16;
 struct Slot {
   std::atomic<bool> used{false};
   char path[PATH_MAX];
 };
-std::array<Slot, k_slots> g_slots;
+std::array<Slot, kSlots> g_slots;
 std::atomic<bool> g_handlers_installed{false};
-constexpr int k_cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM};
+constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM};
 // A write past `ulimit -f` and a write into a closed pipe fail with EFBIG and EPIPE instead of killing.
-constexpr int k_ignored_signals[] = {SIGXFSZ, SIGPIPE};
+constexpr int kIgnoredSignals[] = {SIGXFSZ, SIGPIPE};
 
 extern "C" void remove_temporaries_and_reraise(int signal_number) {
   for (Slot& slot : g_slots)
@@ -83,9 +83,9 @@ int rename_without_replacing(const char* from, const char* to) {
 
 void install_write_signal_handling() {
   if (g_handlers_installed.exchange(true)) return;
-  for (int s : k_ignored_signals)
+  for (int s : kIgnoredSignals)
     if (unhandled(s)) std::signal(s, SIG_IGN);
-  for (int s : k_cleanup_signals) {
+  for (int s : kCleanupSignals) {
     if (!unhandled(s)) continue;
     struct sigaction action {};
     action.sa_handler = remove_temporaries_and_reraise;
@@ -97,14 +97,14 @@ void install_write_signal_handling() {
 sigset_t cleanup_signals() {
   sigset_t set;
   sigemptyset(&set);
-  for (int s : k_cleanup_signals) sigaddset(&set, s);
+  for (int s : kCleanupSignals) sigaddset(&set, s);
   return set;
 }
 
 int register_temporary(const std::string& path) {
   if (path.size() >= PATH_MAX) return -1;
   install_write_signal_handling();
-  for (int i = 0; i < k_slots; ++i) {
+  for (int i = 0; i < kSlots; ++i) {
     bool expected = false;
     if (g_slots[i].used.load() || !g_slots[i].used.compare_exchange_strong(expected, true)) continue;
     // The handler reads the path only after `used` is set; an interrupted copy unlinks a prefix, harmless
@@ -112,7 +112,7 @@ int register_temporary(const std::string& path) {
     std::memcpy(g_slots[i].path, path.c_str(), path.size() + 1);
     return i;
   }
-  return -1;  // more than k_slots writes at once: the write still works, only without signal cleanup
+  return -1;  // more than kSlots writes at once: the write still works, only without signal cleanup
 }
 
 void unregister_temporary(int slot) {

@@ -52,7 +52,7 @@ std::string settings_folder(const EnvironmentLookup& env) {
 }
 
 std::string pictures_dir_from_user_dirs(std::string_view user_dirs, const std::string& home) {
-  constexpr std::string_view key = "XDG_PICTURES_DIR=";
+  constexpr std::string_view kKey = "XDG_PICTURES_DIR=";
   std::string found;
   while (!user_dirs.empty()) {
     const std::size_t end = user_dirs.find('\n');
@@ -61,9 +61,9 @@ std::string pictures_dir_from_user_dirs(std::string_view user_dirs, const std::s
     const std::size_t start = line.find_first_not_of(" \t");
     if (start == std::string_view::npos) continue;
     line.remove_prefix(start);
-    if (line.substr(0, key.size()) != key) continue;
+    if (line.substr(0, kKey.size()) != kKey) continue;
     std::string value;
-    if (!unquote(line.substr(key.size()), &value)) continue;
+    if (!unquote(line.substr(kKey.size()), &value)) continue;
     if (value.compare(0, 5, "$HOME") == 0 && (value.size() == 5 || value[5] == '/')) {
       if (home.empty()) continue;
       value = home + value.substr(5);

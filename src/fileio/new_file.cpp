@@ -9,8 +9,8 @@ Expected<std::string> write_new_file(const std::string& folder, const std::strin
                                      std::string_view bytes, const std::string& what) {
   if (folder.empty()) return fail(ErrorKind::cannot_write, "cannot write " + what + ": no folder to write it to");
   if (Expected<void> made = make_folders(folder, 0777); !made) return fail(made.error());
-  constexpr int k_max_tries = 10000;
-  for (int n = 1; n <= k_max_tries; ++n) {
+  constexpr int kMaxTries = 10000;
+  for (int n = 1; n <= kMaxTries; ++n) {
     const std::string path = folder + "/" + stem + (n > 1 ? "-" + std::to_string(n) : "") + extension;
     AtomicFile file;
     Expected<void> written = file.open(path, what, ExistingFile::keep);
@@ -21,7 +21,7 @@ Expected<std::string> write_new_file(const std::string& folder, const std::strin
     if (written) return path;
     if (!file.name_taken()) return fail(written.error());
   }
-  return fail(ErrorKind::cannot_write, "cannot write " + what + ": " + std::to_string(k_max_tries) + " files named " +
+  return fail(ErrorKind::cannot_write, "cannot write " + what + ": " + std::to_string(kMaxTries) + " files named " +
                                            stem + "-N" + extension + " exist already");
 }
 

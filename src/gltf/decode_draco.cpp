@@ -18,10 +18,10 @@ namespace {
 // What a stream may declare per byte of itself. A regular grid of 8 million triangles compressed as hard
 // as libdraco 1.5 can (speed 0, 11-bit positions) is 69 triangles per byte, a 2-bit one 500; real meshes
 // at the default speed are 1 to 4. A stream declaring more is a bomb, not a mesh.
-constexpr std::uint64_t k_draco_elements_per_byte = 256;
+constexpr std::uint64_t kDracoElementsPerByte = 256;
 // libdraco's own tables while it decodes (corner table, attribute values, the mesh): about 59 bytes per
 // triangle measured on that grid; counted against the byte cap before it runs.
-constexpr std::uint64_t k_draco_bytes_per_face = 64;
+constexpr std::uint64_t kDracoBytesPerFace = 64;
 
 int type_components(int type) {
   switch (type) {
@@ -219,12 +219,12 @@ class DracoDecoder {
                       std::to_string(found->second) + " has " + str(count));
       }
     }
-    const std::uint64_t most = k_draco_elements_per_byte * size;
+    const std::uint64_t most = kDracoElementsPerByte * size;
     if (counts->faces > most || counts->vertices > most) {
       return refuse("the stream declares " + str(counts->faces) + " triangles and " + str(counts->vertices) +
-                    " vertices in " + str(size) + " bytes, more than " + str(k_draco_elements_per_byte) + " per byte");
+                    " vertices in " + str(size) + " bytes, more than " + str(kDracoElementsPerByte) + " per byte");
     }
-    if (std::uint64_t(counts->faces) * k_draco_bytes_per_face > budget_) {
+    if (std::uint64_t(counts->faces) * kDracoBytesPerFace > budget_) {
       return refuse("decoding " + str(counts->faces) + " triangles needs more than the byte cap leaves");
     }
     return true;

@@ -8,8 +8,8 @@
 namespace qv {
 namespace {
 
-constexpr double k_max_exact = 9007199254740991.0;  // 2^53 - 1
-constexpr double k_max_int = 2147483647.0;          // where tinygltf stores an int
+constexpr double kMaxExact = 9007199254740991.0;  // 2^53 - 1
+constexpr double kMaxInt = 2147483647.0;          // where tinygltf stores an int
 
 std::string number_text(double v) {
   char buf[40];
@@ -26,10 +26,10 @@ class Checker {
   const std::string& error() const { return error_; }  // the first failure's sentence
 
   bool run() {
-    static const char* const k_arrays[] = {"accessors", "animations", "buffers", "bufferViews", "cameras",
-                                           "images",    "materials",  "meshes",  "nodes",       "samplers",
-                                           "scenes",    "skins",      "textures"};
-    for (const char* name : k_arrays) {
+    static const char* const kArrays[] = {"accessors", "animations", "buffers", "bufferViews", "cameras",
+                                          "images",    "materials",  "meshes",  "nodes",       "samplers",
+                                          "scenes",    "skins",      "textures"};
+    for (const char* name : kArrays) {
       if (!array_field(root_, name, name)) return false;
     }
     return reference(root_, "scene", "scene", "scenes") && scenes() && nodes() && meshes() && accessors() &&
@@ -94,14 +94,14 @@ class Checker {
 
   // An optional integer field.
   bool integer(const JsonValue& object, const char* key, const std::string& path, double min = 0,
-               double max = k_max_exact) {
+               double max = kMaxExact) {
     const JsonValue* value = object.find(key);
     return !value || whole(*value, path + "." + key, min, max);
   }
 
   // An index into root[array] given as `value` at `path`.
   bool index_into(const JsonValue& value, const std::string& path, const char* array) {
-    if (!whole(value, path, 0, k_max_int)) return false;
+    if (!whole(value, path, 0, kMaxInt)) return false;
     const std::size_t size = size_of(array);
     if (value.number >= static_cast<double>(size)) {
       return fail(path + ": " + singular(array) + " " + count_text(value.number) + " does not exist (" +
@@ -120,7 +120,7 @@ class Checker {
   // extract_mesh.h), so here it need only be a whole number tinygltf can hold.
   bool soft_reference(const JsonValue& object, const char* key, const std::string& path) {
     const JsonValue* value = object.find(key);
-    return !value || whole(*value, path, 0, k_max_int);
+    return !value || whole(*value, path, 0, kMaxInt);
   }
 
   bool reference(const JsonValue& object, const char* key, const std::string& path, const char* array) {
@@ -196,7 +196,7 @@ class Checker {
   bool accessors() {
     return each_object("accessors", [&](const JsonValue& accessor, const std::string& path) {
       if (!reference(accessor, "bufferView", path + ".bufferView", "bufferViews") ||
-          !integer(accessor, "byteOffset", path) || !integer(accessor, "componentType", path, 0, k_max_int) ||
+          !integer(accessor, "byteOffset", path) || !integer(accessor, "componentType", path, 0, kMaxInt) ||
           !integer(accessor, "count", path, 1)) {
         return false;
       }
@@ -204,15 +204,15 @@ class Checker {
       const JsonValue* sparse = object_field(accessor, "sparse", path + ".sparse", &ok);
       if (!sparse) return ok;
       const std::string where = path + ".sparse";
-      if (!integer(*sparse, "count", where, 1, k_max_int)) return false;
+      if (!integer(*sparse, "count", where, 1, kMaxInt)) return false;
       for (const char* part : {"indices", "values"}) {
         const JsonValue* block = object_field(*sparse, part, where + "." + part, &ok);
         if (!ok) return false;
         if (!block) continue;
         const std::string block_path = where + "." + part;
         if (!reference(*block, "bufferView", block_path + ".bufferView", "bufferViews") ||
-            !integer(*block, "byteOffset", block_path, 0, k_max_int) ||
-            !integer(*block, "componentType", block_path, 0, k_max_int)) {
+            !integer(*block, "byteOffset", block_path, 0, kMaxInt) ||
+            !integer(*block, "componentType", block_path, 0, kMaxInt)) {
           return false;
         }
       }
@@ -224,7 +224,7 @@ class Checker {
     return each_object("bufferViews", [&](const JsonValue& view, const std::string& path) {
       return reference(view, "buffer", path + ".buffer", "buffers") && integer(view, "byteOffset", path) &&
              integer(view, "byteLength", path, 1) && integer(view, "byteStride", path, 4, 252) &&
-             integer(view, "target", path, 0, k_max_int) && meshopt_extension(view, path);
+             integer(view, "target", path, 0, kMaxInt) && meshopt_extension(view, path);
     });
   }
 
@@ -242,9 +242,8 @@ class Checker {
     const JsonValue* meshopt = extension(view, "EXT_meshopt_compression", path, &ok);
     if (!meshopt) return ok;
     return reference(*meshopt, "buffer", where + ".buffer", "buffers") &&
-           integer(*meshopt, "byteOffset", where, 0, k_max_int) &&
-           integer(*meshopt, "byteLength", where, 1, k_max_int) &&
-           integer(*meshopt, "byteStride", where, 1, k_max_int) && integer(*meshopt, "count", where, 1, k_max_int);
+           integer(*meshopt, "byteOffset", where, 0, kMaxInt) && integer(*meshopt, "byteLength", where, 1, kMaxInt) &&
+           integer(*meshopt, "byteStride", where, 1, kMaxInt) && integer(*meshopt, "count", where, 1, kMaxInt);
   }
 
   bool draco_extension(const JsonValue& primitive, const std::string& path) {
@@ -256,7 +255,7 @@ class Checker {
     const JsonValue* attributes = object_field(*draco, "attributes", where + ".attributes", &ok);
     if (!attributes) return ok;
     for (const auto& [semantic, id] : attributes->object) {
-      if (!whole(id, where + ".attributes." + semantic, 0, k_max_int)) return false;
+      if (!whole(id, where + ".attributes." + semantic, 0, kMaxInt)) return false;
     }
     return true;
   }
@@ -277,7 +276,7 @@ class Checker {
   bool samplers() {
     return each_object("samplers", [&](const JsonValue& sampler, const std::string& path) {
       for (const char* key : {"magFilter", "minFilter", "wrapS", "wrapT"}) {
-        if (!integer(sampler, key, path, 0, k_max_int)) return false;
+        if (!integer(sampler, key, path, 0, kMaxInt)) return false;
       }
       return true;
     });
@@ -288,7 +287,7 @@ class Checker {
     const JsonValue* info = object_field(object, key, path + "." + key, &ok);
     if (!info) return ok;
     const std::string where = path + "." + key;
-    return soft_reference(*info, "index", where + ".index") && integer(*info, "texCoord", where, 0, k_max_int);
+    return soft_reference(*info, "index", where + ".index") && integer(*info, "texCoord", where, 0, kMaxInt);
   }
 
   bool materials() {
@@ -331,7 +330,7 @@ class Checker {
         const JsonValue& channel = channels->array[i];
         if (!channel.is_object()) return fail(where + " is not an object");
         if (const JsonValue* sampler = channel.find("sampler")) {
-          if (!whole(*sampler, where + ".sampler", 0, k_max_int)) return false;
+          if (!whole(*sampler, where + ".sampler", 0, kMaxInt)) return false;
           if (sampler->number >= static_cast<double>(samplers->array.size())) {
             return fail(where + ".sampler is " + count_text(sampler->number) + ", but the animation has " +
                         std::to_string(samplers->array.size()) + " samplers");

@@ -38,7 +38,7 @@ std::string canonical_path(int fd, const std::string& path) {
   return result;
 }
 
-constexpr int k_file_flags = O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY;
+constexpr int kFileFlags = O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY;
 
 std::string why_not_opened(int error_number) {
   switch (error_number) {
@@ -53,7 +53,7 @@ std::string why_not_opened(int error_number) {
 int open_with_openat2(int folder, const std::string& relative) {
 #ifdef SYS_openat2
   struct open_how how {};
-  how.flags = k_file_flags;
+  how.flags = kFileFlags;
   how.resolve = RESOLVE_BENEATH | RESOLVE_NO_MAGICLINKS;
   long fd;
   do fd = ::syscall(SYS_openat2, folder, relative.c_str(), &how, sizeof how);
@@ -111,7 +111,7 @@ int open_component_by_component(int folder, const std::string& relative) {
     errno = EXDEV;
     return -1;
   }
-  const int fd = ::openat(chain.back(), parts.back().c_str(), k_file_flags | O_NOFOLLOW);
+  const int fd = ::openat(chain.back(), parts.back().c_str(), kFileFlags | O_NOFOLLOW);
   const int saved = errno;
   close_chain();
   errno = saved;
@@ -186,7 +186,7 @@ ModelFolder::ModelFolder(const std::string& folder) {
 
 Expected<FileBytes> ModelFolder::read_model_file(const std::string& name, std::uint64_t max_bytes) const {
   if (fd_ < 0) return fail(ErrorKind::bad_input, std::string("cannot open its folder: ") + std::strerror(open_errno_));
-  const int fd = ::openat(fd_, name.empty() ? "." : name.c_str(), k_file_flags);
+  const int fd = ::openat(fd_, name.empty() ? "." : name.c_str(), kFileFlags);
   if (fd < 0) return fail(ErrorKind::bad_input, std::string("cannot open: ") + std::strerror(errno));
   struct stat info {};
   Expected<FileBytes> bytes =

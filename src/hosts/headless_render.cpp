@@ -18,7 +18,6 @@
 #include "scripts/script_replay.h"
 #include "scripts/state_json.h"
 #include "text/printable.h"
-#include "ui/panel_settings_ini.h"
 #include "viewer/viewer.h"
 #include "viewer/viewer_panels.h"
 
@@ -204,7 +203,7 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   }
   if (options.ui && !panels_ini.empty()) {
     // Before the first frame, as the window's imgui.ini is: windows take their saved state when created.
-    register_panel_settings_handler(&viewer->panel_state(), &viewer->settings().axis_demo);
+    ui.register_panel_settings(&viewer->panel_state(), &viewer->settings().axis_demo);
     ImGui::LoadIniSettingsFromMemory(panels_ini.data(), panels_ini.size());
   }
   if (options.turntable_pictures > 0 && options.on_picture) {

@@ -101,6 +101,11 @@ void ImGuiLayer::draw(const std::vector<PixelRect>& regions) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+void ImGuiLayer::register_panel_settings(PanelState* panels, AxisDemoSettings* axis_demo) {
+  panel_settings_ = {panels, axis_demo};
+  register_panel_settings_handler(&panel_settings_);
+}
+
 bool ImGuiLayer::wants_mouse() const { return ready_ && ImGui::GetIO().WantCaptureMouse; }
 bool ImGuiLayer::wants_keyboard() const { return ready_ && ImGui::GetIO().WantCaptureKeyboard; }
 

@@ -9,6 +9,7 @@
 
 #include "error/error.h"
 #include "hosts/panel_cache.h"
+#include "ui/panel_settings_ini.h"
 
 namespace qv {
 class GlfwWindow;
@@ -51,6 +52,10 @@ class ImGuiLayer {
     draw();
   }
 
+  // The panels' own entry in ImGui's settings (ui/panel_settings_ini.h), read into and written from
+  // `panels` and `axis_demo`; the binding lives here, as long as the context. After init.
+  void register_panel_settings(PanelState* panels, AxisDemoSettings* axis_demo);
+
   bool wants_mouse() const;
   bool wants_keyboard() const;
 
@@ -60,6 +65,7 @@ class ImGuiLayer {
   PanelCache cache_;
   std::vector<PixelRect> everything_;
   bool has_platform_ = false;
+  PanelSettingsBinding panel_settings_;
 };
 
 // Whether this build can draw panels headless (the ImGui OpenGL3 backend source was found at build time).

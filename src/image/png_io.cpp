@@ -34,11 +34,11 @@ namespace qv {
 
 namespace {
 
-constexpr unsigned char png_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 // The IEND chunk is always the same 12 bytes: length 0, type "IEND", CRC of "IEND".
-constexpr unsigned char png_iend_chunk[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+constexpr unsigned char kPngIendChunk[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
 // A file over this size is not a screenshot; refuse before reading it into memory.
-constexpr std::uintmax_t max_png_file_bytes = 512u * 1024u * 1024u;
+constexpr std::uintmax_t kMaxPngFileBytes = 512u * 1024u * 1024u;
 
 std::string quoted(const std::string& path) { return quoted_printable(path); }
 
@@ -98,11 +98,11 @@ bool encode_png_zlib(const Image& image, std::string* png) {
   header[8] = 8;  // bits per channel
   header[9] = 6;  // colour type: RGBA
   png->clear();
-  png->reserve(sizeof(png_signature) + 25 + idat_size + 12 + sizeof(png_iend_chunk));
-  png->append(reinterpret_cast<const char*>(png_signature), sizeof(png_signature));
+  png->reserve(sizeof(kPngSignature) + 25 + idat_size + 12 + sizeof(kPngIendChunk));
+  png->append(reinterpret_cast<const char*>(kPngSignature), sizeof(kPngSignature));
   put_chunk(*png, "IHDR", header, sizeof(header));
   put_chunk(*png, "IDAT", idat.data(), idat_size);
-  png->append(reinterpret_cast<const char*>(png_iend_chunk), sizeof(png_iend_chunk));
+  png->append(reinterpret_cast<const char*>(kPngIendChunk), sizeof(kPngIendChunk));
   return true;
 }
 #else
@@ -156,7 +156,7 @@ Expected<Image> read_png(const std::string& path) {
   }
   const int fd = *opened;
   const std::uint64_t size = static_cast<std::uint64_t>(info.st_size);
-  if (size > max_png_file_bytes) {
+  if (size > kMaxPngFileBytes) {
     ::close(fd);
     return fail(ErrorKind::bad_input, "cannot read PNG " + quoted(path) + ": file larger than 512 MiB");
   }
@@ -167,13 +167,13 @@ Expected<Image> read_png(const std::string& path) {
     return fail(ErrorKind::bad_input, "cannot read PNG " + quoted(path) + ": read failed");
   }
   bytes.resize(static_cast<std::size_t>(got));
-  if (bytes.size() < sizeof(png_signature) || std::memcmp(bytes.data(), png_signature, sizeof(png_signature)) != 0) {
+  if (bytes.size() < sizeof(kPngSignature) || std::memcmp(bytes.data(), kPngSignature, sizeof(kPngSignature)) != 0) {
     return fail(ErrorKind::bad_input, quoted(path) + " is not a PNG file (no PNG signature)");
   }
   // stb (2.27 here) still decodes a file cut inside its final IEND chunk; requiring the complete IEND
   // makes every truncation an error, so a half-copied golden is reported as such.
-  if (bytes.size() < sizeof(png_signature) + sizeof(png_iend_chunk) ||
-      std::memcmp(bytes.data() + bytes.size() - sizeof(png_iend_chunk), png_iend_chunk, sizeof(png_iend_chunk)) != 0) {
+  if (bytes.size() < sizeof(kPngSignature) + sizeof(kPngIendChunk) ||
+      std::memcmp(bytes.data() + bytes.size() - sizeof(kPngIendChunk), kPngIendChunk, sizeof(kPngIendChunk)) != 0) {
     return fail(ErrorKind::bad_input, "PNG " + quoted(path) + " is truncated (no IEND chunk at the end)");
   }
   const int length = static_cast<int>(bytes.size());
@@ -181,10 +181,10 @@ Expected<Image> read_png(const std::string& path) {
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
     return fail(ErrorKind::bad_input, "PNG " + quoted(path) + " is corrupt: " + stb_reason());
   }
-  if (width <= 0 || height <= 0 || width > k_max_render_side || height > k_max_render_side) {
+  if (width <= 0 || height <= 0 || width > kMaxRenderSide || height > kMaxRenderSide) {
     return fail(ErrorKind::bad_input, "PNG " + quoted(path) + " has an unsupported size " + std::to_string(width) +
-                                          "x" + std::to_string(height) + " (at most " +
-                                          std::to_string(k_max_render_side) + " per side)");
+                                          "x" + std::to_string(height) + " (at most " + std::to_string(kMaxRenderSide) +
+                                          " per side)");
   }
   stbi_uc* pixels = stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4);
   if (!pixels) {

@@ -10,8 +10,8 @@
 
 namespace qv {
 
-inline constexpr int k_max_render_side = 16384;
-inline constexpr std::uint64_t k_max_render_pixels = std::uint64_t{1} << 26;
+inline constexpr int kMaxRenderSide = 16384;
+inline constexpr std::uint64_t kMaxRenderPixels = std::uint64_t{1} << 26;
 
 // Whether a width x height picture may be rendered (whole numbers, 1 to 16384 per side, at most 2^26
 // pixels); otherwise a bad_input error whose sentence says the cap, e.g. "16384x16384 is over the

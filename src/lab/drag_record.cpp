@@ -19,7 +19,7 @@ void DragRecord::press(glm::vec2 px, glm::vec2 viewport, const BallGeometry& bal
 }
 
 void DragRecord::move(glm::vec2 px) {
-  if (active_ && current_.path.points.size() < max_points) current_.path.points.push_back(px + offset_);
+  if (active_ && current_.path.points.size() < kMaxPoints) current_.path.points.push_back(px + offset_);
 }
 
 void DragRecord::release(glm::vec2 px) {

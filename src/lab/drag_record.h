@@ -22,7 +22,7 @@ struct LabDrag {
 
 class DragRecord {
  public:
-  static constexpr std::size_t max_points = 100000;  // a longer drag keeps its first points and its release
+  static constexpr std::size_t kMaxPoints = 100000;  // a longer drag keeps its first points and its release
 
   void press(glm::vec2 px, glm::vec2 viewport, const BallGeometry& ball, const glm::quat& orientation);
   void move(glm::vec2 px);

@@ -9,17 +9,17 @@
 namespace qv {
 namespace {
 
-constexpr double k_two_pi = 6.283185307179586476925286766559;
+constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 struct PathName {
   NamedPath path;
   const char* name;
 };
-constexpr PathName k_names[] = {{NamedPath::line, "line"},
-                                {NamedPath::circle, "circle"},
-                                {NamedPath::loop_back, "loop-back"},
-                                {NamedPath::rim_crossing, "rim-crossing"},
-                                {NamedPath::spiral, "spiral"}};
+constexpr PathName kNames[] = {{NamedPath::line, "line"},
+                               {NamedPath::circle, "circle"},
+                               {NamedPath::loop_back, "loop-back"},
+                               {NamedPath::rim_crossing, "rim-crossing"},
+                               {NamedPath::spiral, "spiral"}};
 
 bool usable(float v) { return std::isfinite(v) && v > 0.0f && v <= 10.0f; }
 
@@ -33,13 +33,13 @@ void radial(std::vector<glm::vec2>& out, glm::vec2 centre, int length_px) {
 bool PointerPath::closed() const { return points.size() >= 2 && glm::length(points.back() - points.front()) <= 3.0f; }
 
 const char* name_of(NamedPath path) {
-  for (const PathName& n : k_names)
+  for (const PathName& n : kNames)
     if (n.path == path) return n.name;
   return "line";
 }
 
 std::optional<NamedPath> parse_named_path(std::string_view name) {
-  for (const PathName& n : k_names)
+  for (const PathName& n : kNames)
     if (name == n.name) return n.path;
   return std::nullopt;
 }
@@ -64,9 +64,9 @@ Expected<PointerPath> make_named_path(NamedPath path, float size, float radius, 
       break;
     case NamedPath::rim_crossing: radial(p.points, centre, int(std::lround(radius * unit_px)) + size_whole); break;
     case NamedPath::circle: {
-      const int n = std::max(16, int(std::ceil(k_two_pi * size_px)));
+      const int n = std::max(16, int(std::ceil(kTwoPi * size_px)));
       for (int k = 0; k <= n; ++k) {
-        const double a = k_two_pi * k / n;
+        const double a = kTwoPi * k / n;
         p.points.push_back(centre + size_px * glm::vec2(float(std::cos(a)), -float(std::sin(a))));
       }
       p.points.back() = p.points.front();
@@ -74,10 +74,10 @@ Expected<PointerPath> make_named_path(NamedPath path, float size, float radius, 
     }
     case NamedPath::spiral: {
       const double turns = 2.0;
-      const int n = std::max(32, int(std::ceil(k_two_pi * turns * size_px / 2.0)));
+      const int n = std::max(32, int(std::ceil(kTwoPi * turns * size_px / 2.0)));
       for (int k = 0; k <= n; ++k) {
         const double s = double(k) / n;
-        const double a = k_two_pi * turns * s;
+        const double a = kTwoPi * turns * s;
         p.points.push_back(centre + float(s * size_px) * glm::vec2(float(std::cos(a)), -float(std::sin(a))));
       }
       break;

@@ -13,12 +13,12 @@
 namespace qv {
 namespace {
 
-constexpr double k_deg_per_rad = 57.295779513082320876798154814105;
-constexpr int k_homogeneity_grid = 41;
-constexpr double k_homogeneity_disk = 0.95;  // the rim itself is singular for the sphere (d asin / dd)
+constexpr double kDegPerRad = 57.295779513082320876798154814105;
+constexpr int kHomogeneityGrid = 41;
+constexpr double kHomogeneityDisk = 0.95;  // the rim itself is singular for the sphere (d asin / dd)
 
 double degrees_between(const glm::quat& a, const glm::quat& b) {
-  return angle_between(glm::dquat(a), glm::dquat(b)) * k_deg_per_rad;
+  return angle_between(glm::dquat(a), glm::dquat(b)) * kDegPerRad;
 }
 
 Trackball lab_trackball(const TrackballSettings& settings, glm::vec2 window) {
@@ -44,7 +44,7 @@ double one_pixel_drag_deg(Trackball& tb, glm::vec2 px, glm::vec2 step) {
 
 // The angle about the view axis (z) of q's twist (swing-twist decomposition), signed, in (-180, 180].
 double twist_about_view_deg(const glm::quat& q) {
-  double a = 2.0 * std::atan2(double(q.z), double(q.w)) * k_deg_per_rad;
+  double a = 2.0 * std::atan2(double(q.z), double(q.w)) * kDegPerRad;
   if (a > 180.0) a -= 360.0;
   if (a <= -180.0) a += 360.0;
   return a;
@@ -75,15 +75,15 @@ LabMeasures measure(const LabVariant& variant, const PointerPath& path, const gl
   const glm::vec3 moved = net * grabbed;
   m.follow_deg =
       std::atan2(double(glm::length(glm::cross(moved, under_cursor))), double(glm::dot(moved, under_cursor))) *
-      k_deg_per_rad;
+      kDegPerRad;
 
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-  const std::vector<double> grid = angle_per_pixel_grid(variant.settings, path.window, k_homogeneity_grid);
-  for (int i = 0; i < k_homogeneity_grid; ++i) {
-    for (int j = 0; j < k_homogeneity_grid; ++j) {
-      const double x = -1.0 + (j + 0.5) * 2.0 / k_homogeneity_grid, y = 1.0 - (i + 0.5) * 2.0 / k_homogeneity_grid;
-      const double v = grid[std::size_t(i * k_homogeneity_grid + j)];
-      if (std::hypot(x, y) > k_homogeneity_disk || !(v > 0.0)) continue;
+  const std::vector<double> grid = angle_per_pixel_grid(variant.settings, path.window, kHomogeneityGrid);
+  for (int i = 0; i < kHomogeneityGrid; ++i) {
+    for (int j = 0; j < kHomogeneityGrid; ++j) {
+      const double x = -1.0 + (j + 0.5) * 2.0 / kHomogeneityGrid, y = 1.0 - (i + 0.5) * 2.0 / kHomogeneityGrid;
+      const double v = grid[std::size_t(i * kHomogeneityGrid + j)];
+      if (std::hypot(x, y) > kHomogeneityDisk || !(v > 0.0)) continue;
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }

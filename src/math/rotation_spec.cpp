@@ -56,8 +56,8 @@ tl::unexpected<Error> bad_rotation(std::string_view spec, const std::string& why
 // Quaternions whose norm lies outside [1e-150, 1e150] are refused by name: their squared norm is not a
 // normal double (it underflows below ~1.5e-154 and overflows above ~1.3e154), so nothing downstream
 // computes with them reliably. The norm itself is computed scaled, so it is right even there.
-constexpr double k_min_quat_norm = 1e-150;
-constexpr double k_max_quat_norm = 1e150;
+constexpr double kMinQuatNorm = 1e-150;
+constexpr double kMaxQuatNorm = 1e150;
 
 double scaled_norm(const glm::dquat& q) {
   const double m = std::max(std::max(std::abs(q.w), std::abs(q.x)), std::max(std::abs(q.y), std::abs(q.z)));
@@ -117,9 +117,9 @@ Expected<ParsedRotation> parse_rotation_spec(std::string_view spec) {
     if (std::abs(norm_sq - 1.0) <= 4.0 * 2.220446049250313e-16) return ok(q);
     const double norm = scaled_norm(q);
     if (norm == 0.0) return bad_rotation(spec, "a zero quaternion is not a rotation");
-    if (norm < k_min_quat_norm)
+    if (norm < kMinQuatNorm)
       return bad_rotation(spec, "norm " + norm_text(norm) + " is too small to normalise (at least 1e-150)");
-    if (!(norm <= k_max_quat_norm)) {
+    if (!(norm <= kMaxQuatNorm)) {
       return bad_rotation(spec, "norm " + (std::isfinite(norm) ? norm_text(norm) : std::string("above 1.8e308")) +
                                     " is too large to normalise (at most 1e150)");
     }

@@ -21,8 +21,8 @@ namespace {
 // What a picture needs beyond what the process holds: the colour buffer here, llvmpipe's colour and
 // depth-stencil buffers and the image read back, 4 bytes a pixel each (VmPeak of a render grew by 15.1
 // bytes a pixel from 64x64 to 8192x8192), and room for the frame's other allocations.
-constexpr std::uint64_t k_picture_bytes_per_pixel = 16;
-constexpr std::uint64_t k_picture_headroom_bytes = 64ull << 20;
+constexpr std::uint64_t kPictureBytesPerPixel = 16;
+constexpr std::uint64_t kPictureHeadroomBytes = 64ull << 20;
 
 // ", under the address-space limit of 1000 MiB (ulimit -v)" when there is one.
 std::string address_limit_text() {
@@ -36,7 +36,7 @@ std::string address_limit_text() {
 // inside it); this refuses instead.
 Expected<void> reserve_for_picture(int width, int height) {
   const std::uint64_t need =
-      std::uint64_t(width) * std::uint64_t(height) * k_picture_bytes_per_pixel + k_picture_headroom_bytes;
+      std::uint64_t(width) * std::uint64_t(height) * kPictureBytesPerPixel + kPictureHeadroomBytes;
   void* reserved = ::mmap(nullptr, std::size_t(need), PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
   if (reserved != MAP_FAILED) {
     ::munmap(reserved, std::size_t(need));
@@ -122,8 +122,8 @@ Expected<std::unique_ptr<OsmesaContext>> OsmesaContext::create(int width, int he
 }
 
 Expected<void> OsmesaContext::resize(int width, int height) {
-  if (width <= 0 || height <= 0 || width > k_max_render_side || height > k_max_render_side) {
-    const std::string side = std::to_string(k_max_render_side);
+  if (width <= 0 || height <= 0 || width > kMaxRenderSide || height > kMaxRenderSide) {
+    const std::string side = std::to_string(kMaxRenderSide);
     return fail(ErrorKind::bad_input, "image size must be between 1x1 and " + side + "x" + side + ", got " +
                                           std::to_string(width) + "x" + std::to_string(height));
   }

@@ -63,12 +63,12 @@ bool environment_asks() {
 
 bool gl_checks_enabled() {
 #ifndef NDEBUG
-  constexpr bool debug_build = true;
+  constexpr bool kDebugBuild = true;
 #else
-  constexpr bool debug_build = false;
+  constexpr bool kDebugBuild = false;
 #endif
   static const bool from_environment = environment_asks();
-  return debug_build || from_environment || log().forced_on.load(std::memory_order_relaxed);
+  return kDebugBuild || from_environment || log().forced_on.load(std::memory_order_relaxed);
 }
 
 void enable_gl_checks() { log().forced_on = true; }

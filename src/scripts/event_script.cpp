@@ -22,7 +22,7 @@ struct FieldName {
   SettingField field;
   const char* name;
 };
-constexpr FieldName k_setting_names[] = {
+constexpr FieldName kSettingNames[] = {
     {setting_variant, "variant"},
     {setting_angle, "angle"},
     {setting_surface, "surface"},
@@ -42,7 +42,7 @@ constexpr FieldName k_setting_names[] = {
     {setting_interactive_frames, "interactive_frames"},
 };
 
-constexpr const char* k_event_list =
+constexpr const char* kEventList =
     "one of press, move, release, scroll, key, orient, drop, resize, size, view, set, frame";
 
 std::string quoted(std::string_view s) { return json_quote(s); }
@@ -123,22 +123,22 @@ class LineParser {
   bool window_size(glm::ivec2* out) {
     double w, h;
     if (!number("width", &w) || !number("height", &h)) return false;
-    if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > max_script_window_side ||
-        h > max_script_window_side)
-      return fail("width and height must be whole numbers in [1, " + std::to_string(max_script_window_side) + "]");
+    if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > kMaxScriptWindowSide ||
+        h > kMaxScriptWindowSide)
+      return fail("width and height must be whole numbers in [1, " + std::to_string(kMaxScriptWindowSide) + "]");
     if (const Expected<void> fits = check_render_size(w, h); !fits) return fail(fits.error().message);
     *out = glm::ivec2(static_cast<int>(w), static_cast<int>(h));
     return true;
   }
 
-  // A viewport inside a window of at most max_script_window_side per side, and an optional unit tilt.
+  // A viewport inside a window of at most kMaxScriptWindowSide per side, and an optional unit tilt.
   bool view(glm::vec4* viewport, glm::quat* tilt) {
     float x = 0, y = 0, w = 0, h = 0;
     if (!float_number("x", &x) || !float_number("y", &y) || !float_number("width", &w) || !float_number("height", &h))
       return false;
-    const float side = static_cast<float>(max_script_window_side);
+    const float side = static_cast<float>(kMaxScriptWindowSide);
     if (x < 0 || y < 0 || w < 0 || h < 0 || x + w > side || y + h > side)
-      return fail("a view's x, y, width and height must lie in [0, " + std::to_string(max_script_window_side) + "]");
+      return fail("a view's x, y, width and height must lie in [0, " + std::to_string(kMaxScriptWindowSide) + "]");
     *viewport = {x, y, w, h};
     *tilt = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     if (!has("tilt")) return true;
@@ -203,7 +203,7 @@ class LineParser {
     for (const auto& [key, value] : object_.object) {
       if (key == "t" || key == "event") continue;
       const FieldName* field = nullptr;
-      for (const FieldName& f : k_setting_names) {
+      for (const FieldName& f : kSettingNames) {
         if (key == f.name) field = &f;
       }
       if (!field) return fail("unknown setting " + quoted(key) + " in a set event");
@@ -446,7 +446,7 @@ Expected<EventScript> parse_event_script(std::string_view text) {
         pressed = 0;
       }
     } else {
-      p.fail("unknown event " + quoted(event_name) + " (" + k_event_list + ")");
+      p.fail("unknown event " + quoted(event_name) + " (" + kEventList + ")");
       return failed();
     }
     if (!ok) return failed();
@@ -459,19 +459,19 @@ Expected<EventScript> parse_event_script(std::string_view text) {
 Expected<EventScript> read_event_script_file(const std::string& path) {
   const std::string name = printable(path);
   try {
-    // Streamed and bounded before the parser sees a byte: memory stays under max_script_bytes of
-    // text plus max_script_events events, whatever the file (see event_script.h).
+    // Streamed and bounded before the parser sees a byte: memory stays under kMaxScriptBytes of
+    // text plus kMaxScriptEvents events, whatever the file (see event_script.h).
     std::string text;
     std::uint64_t events = 0;
     LineLimits limits;
-    limits.max_line_bytes = max_script_line_bytes;
-    limits.max_file_bytes = max_script_bytes;
-    limits.max_lines = 4 * max_script_events;
+    limits.max_line_bytes = kMaxScriptLineBytes;
+    limits.max_file_bytes = kMaxScriptBytes;
+    limits.max_lines = 4 * kMaxScriptEvents;
     const Expected<void> read =
         read_lines_bounded(path, limits, [&](std::string_view line, std::uint64_t number) -> Expected<void> {
-          if (line.find_first_not_of(" \t\r") != std::string_view::npos && ++events > max_script_events) {
+          if (line.find_first_not_of(" \t\r") != std::string_view::npos && ++events > kMaxScriptEvents) {
             return fail(ErrorKind::bad_input, "line " + std::to_string(number) + ": more than " +
-                                                  std::to_string(max_script_events) +
+                                                  std::to_string(kMaxScriptEvents) +
                                                   " events (the cap of an event script)");
           }
           text.append(line.data(), line.size());
@@ -491,11 +491,11 @@ Expected<EventScript> read_event_script_file(const std::string& path) {
 
 namespace {
 
-// Each field the change names, in k_setting_names order: the one place the settings' names and number
+// Each field the change names, in kSettingNames order: the one place the settings' names and number
 // formats are written (set lines and STATE.json both use it).
 void write_settings_fields(JsonWriter& json, const SettingsChange& change) {
   const TrackballSettings& s = change.values;
-  for (const FieldName& f : k_setting_names) {
+  for (const FieldName& f : kSettingNames) {
     if (!(change.fields & f.field)) continue;
     json.key(f.name);
     switch (f.field) {

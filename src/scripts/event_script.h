@@ -90,7 +90,7 @@ struct EventScript {
 
 // The largest window a script may describe, per side: the render cap's side; it must also pass
 // check_render_size (at most 2^26 pixels), so a 52-byte script cannot ask for a 16384 x 16384 render.
-constexpr int max_script_window_side = k_max_render_side;
+constexpr int kMaxScriptWindowSide = kMaxRenderSide;
 
 // Parses JSON Lines text (blank lines allowed). Checks event names, field names and types, key and
 // modifier names, value ranges, that t never decreases, that presses and releases of each button pair
@@ -98,11 +98,11 @@ constexpr int max_script_window_side = k_max_render_side;
 // \"z\" in a move event".
 Expected<EventScript> parse_event_script(std::string_view text);
 
-// Bounds of a script file: what read_event_script_file holds in memory is at most max_script_bytes of
-// text plus max_script_events events, whatever the file.
-constexpr std::size_t max_script_events = 1'000'000;
-constexpr std::size_t max_script_line_bytes = 64 * 1024;
-constexpr std::uint64_t max_script_bytes = 64ull << 20;
+// Bounds of a script file: what read_event_script_file holds in memory is at most kMaxScriptBytes of
+// text plus kMaxScriptEvents events, whatever the file.
+constexpr std::size_t kMaxScriptEvents = 1'000'000;
+constexpr std::size_t kMaxScriptLineBytes = 64 * 1024;
+constexpr std::uint64_t kMaxScriptBytes = 64ull << 20;
 
 // Reads and parses a file; errors start with the path. Only a regular file is read (a FIFO, a device or
 // a directory is refused at once, without blocking), line by line within the bounds above.

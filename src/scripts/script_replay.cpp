@@ -19,15 +19,15 @@ void apply_settings_line(const SettingsChange& change, Viewer& viewer) {
 namespace {
 // Script times closer than this are the same instant: 3 * 0.1 s is 0.30000000000000004 s, and a picture
 // every 100 ms of a 0.3 s script still includes the one at 0.3 s, after the line at 0.3 s.
-constexpr double k_same_time_s = 1e-9;
+constexpr double kSameTimeS = 1e-9;
 }  // namespace
 
 std::size_t pause_count(double end_time_s, double every_s) {
   if (!(every_s > 0.0) || !(end_time_s >= 0.0)) return 0;
   // The quotient's rounding may be off by one either way; the products decide, as the replay's do.
   std::size_t n = static_cast<std::size_t>(std::min(end_time_s / every_s, 1e15)) + 1;
-  while (static_cast<double>(n) * every_s <= end_time_s + k_same_time_s) ++n;
-  while (n > 0 && static_cast<double>(n - 1) * every_s > end_time_s + k_same_time_s) --n;
+  while (static_cast<double>(n) * every_s <= end_time_s + kSameTimeS) ++n;
+  while (n > 0 && static_cast<double>(n - 1) * every_s > end_time_s + kSameTimeS) --n;
   return n;
 }
 
@@ -46,11 +46,11 @@ Expected<void> check_replay_work(const EventScript& script, glm::ivec2 picture, 
   const std::uint64_t picks = count_picks(script);
   const std::uint64_t drawn = picks + std::uint64_t(frames);
   const std::uint64_t pixels = drawn * std::uint64_t(picture.x) * std::uint64_t(picture.y);
-  if (pixels <= max_replay_pixels) return {};
+  if (pixels <= kMaxReplayPixels) return {};
   return fail(ErrorKind::bad_input, "the script's " + std::to_string(picks) + " double-clicks and the pictures draw " +
                                         std::to_string(drawn) + " frames of " + std::to_string(picture.x) + "x" +
                                         std::to_string(picture.y) + ", " + std::to_string(pixels) +
-                                        " pixels in all, over the " + std::to_string(max_replay_pixels) +
+                                        " pixels in all, over the " + std::to_string(kMaxReplayPixels) +
                                         " (2^28) a replay may draw; refused before running");
 }
 
@@ -64,7 +64,7 @@ double replay_event_script(const EventScript& script, Viewer& viewer, glm::ivec2
     for (; next_pause < pauses; ++next_pause) {
       // a product, so no sum of steps drifts; never past the script's end (time does not run back)
       const double at = std::min(static_cast<double>(next_pause) * observer.pause_every_s, script.end_time_s());
-      if (at + k_same_time_s >= until) return true;
+      if (at + kSameTimeS >= until) return true;
       viewer.advance(at);
       if (!observer.at_pause(static_cast<int>(next_pause), at, viewer)) return false;
     }

@@ -43,13 +43,13 @@ std::size_t pause_count(double end_time_s, double every_s);
 // The work a replay and its picture may do, in pixels drawn: each double-click's pick draws a whole frame
 // at the picture's size, and the picture takes one frame (four with the panels). 2^28 is four frames of
 // the largest picture (2^26 pixels), so a picture alone always fits; 20 picks at 8192 x 8192 (39 s) do not.
-constexpr std::uint64_t max_replay_pixels = 1ull << 28;
+constexpr std::uint64_t kMaxReplayPixels = 1ull << 28;
 
 // The double-clicks a replay picks at, by the viewer's own rule (viewer/double_click.h), without running it.
 std::uint64_t count_picks(const EventScript& script);
 
 // A bad_input error when the picks and `frames` frames at `picture` pixels would draw more than
-// max_replay_pixels: "the script's 20 double-clicks and the pictures draw 21 frames of 8192x8192 ...".
+// kMaxReplayPixels: "the script's 20 double-clicks and the pictures draw 21 frames of 8192x8192 ...".
 Expected<void> check_replay_work(const EventScript& script, glm::ivec2 picture, int frames);
 
 // Returns the time the viewer was last advanced to (the last line's t, or 0 for an empty script).

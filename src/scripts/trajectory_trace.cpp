@@ -14,20 +14,20 @@
 namespace qv {
 namespace {
 
-constexpr double k_deg_per_rad = 180.0 / 3.14159265358979323846;
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 // The keys of a line, in the order they are written.
-constexpr const char* k_keys[] = {"line", "t", "event", "orientation", "mode", "spinning"};
+constexpr const char* kKeys[] = {"line", "t", "event", "orientation", "mode", "spinning"};
 
 Expected<TraceSample> parse_sample(const JsonValue& v) {
   const auto bad = [](const std::string& why) { return fail(ErrorKind::bad_input, why); };
   if (!v.is_object()) return bad("not a JSON object");
   for (const auto& [key, value] : v.object) {
     (void)value;
-    if (std::find_if(std::begin(k_keys), std::end(k_keys), [&](const char* k) { return key == k; }) == std::end(k_keys))
+    if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys))
       return bad("unknown key " + quoted_printable(key));
   }
-  for (const char* key : k_keys)
+  for (const char* key : kKeys)
     if (!v.find(key)) return bad(std::string("no \"") + key + "\"");
   TraceSample s;
   const JsonValue& line = *v.find("line");
@@ -102,7 +102,7 @@ Expected<std::vector<TraceSample>> read_trace_file(const std::string& path) {
   std::vector<TraceSample> samples;
   LineLimits limits;
   limits.max_line_bytes = 4096;  // a line is about 120 bytes
-  limits.max_lines = max_trace_samples;
+  limits.max_lines = kMaxTraceSamples;
   const Expected<void> read = read_lines_bounded(path, limits, [&](std::string_view text, std::uint64_t number) {
     if (text.find_first_not_of(" \t\r") == std::string_view::npos) return Expected<void>{};
     const auto at_line = [&](const std::string& why) {
@@ -128,7 +128,7 @@ TraceComparison compare_traces(const std::vector<TraceSample>& actual, const std
   for (std::size_t i = 0; i < c.compared; ++i) {
     const TraceSample& a = actual[i];
     const TraceSample& r = reference[i];
-    const double angle_deg = angle_between(glm::dquat(a.orientation), glm::dquat(r.orientation)) * k_deg_per_rad;
+    const double angle_deg = angle_between(glm::dquat(a.orientation), glm::dquat(r.orientation)) * kDegPerRad;
     c.max_angle_deg = std::max(c.max_angle_deg, angle_deg);
     if (c.first_difference >= 0) continue;
     char buf[160];

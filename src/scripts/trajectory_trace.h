@@ -39,7 +39,7 @@ std::string format_trace_sample(const TraceSample& sample);
 std::string format_trace(const std::vector<TraceSample>& samples);
 
 // A stored trace is at most this many lines (an event script's own limit, event_script.h).
-constexpr std::size_t max_trace_samples = max_script_events;
+constexpr std::size_t kMaxTraceSamples = kMaxScriptEvents;
 
 // Parses a trace file (blank lines allowed). A bad_input error starting with the path names the first
 // malformed line: not JSON, a missing or unknown key, a wrong type, a quaternion that is not unit length
@@ -50,7 +50,7 @@ Expected<std::vector<TraceSample>> read_trace_file(const std::string& path);
 // sample repeats exactly); a float quaternion resolves about 2^-24 rad = 3.4e-6°, so 0.01° leaves room for
 // rounding that differs between CPUs and math libraries, while a changed half-life, a jump or a different
 // default moves the orientation by degrees.
-constexpr double default_trace_tolerance_deg = 0.01;
+constexpr double kDefaultTraceToleranceDeg = 0.01;
 
 struct TraceComparison {
   bool pass = false;

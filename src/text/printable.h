@@ -11,15 +11,15 @@
 namespace qv {
 
 // The default cut: long enough for any real path or rotation spec, short enough for one terminal line.
-inline constexpr std::size_t k_printable_max_bytes = 160;
+inline constexpr std::size_t kPrintableMaxBytes = 160;
 // Where a whole path is the output (`quatview render` prints the PNG it wrote): PATH_MAX (4096) bytes,
 // each escaped to at most 4, so a path is never cut.
-inline constexpr std::size_t k_printable_path_bytes = 4096 * 4;
+inline constexpr std::size_t kPrintablePathBytes = 4096 * 4;
 
 // `text` escaped as above; the result (escapes included, "…" excluded) is at most max_bytes long.
-std::string printable(std::string_view text, std::size_t max_bytes = k_printable_max_bytes);
+std::string printable(std::string_view text, std::size_t max_bytes = kPrintableMaxBytes);
 
 // printable(text) between single quotes: 'model.glb'.
-std::string quoted_printable(std::string_view text, std::size_t max_bytes = k_printable_max_bytes);
+std::string quoted_printable(std::string_view text, std::size_t max_bytes = kPrintableMaxBytes);
 
 }  // namespace qv

@@ -9,7 +9,7 @@ namespace {
 
 // Below this sine of the arc angle the axis p0 x p1 is mostly rounding noise (a naive float cross product
 // gives a NaN or random axis on about 2 % of one-ulp drags).
-constexpr float k_min_sine = 1e-6f;
+constexpr float kMinSine = 1e-6f;
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -37,7 +37,7 @@ glm::quat drag_rotation(glm::vec3 p0, glm::vec3 p1, ArcAngle rule, float gain) {
 
   glm::vec3 axis;
   float arc_rad;
-  if (sine < k_min_sine) {
+  if (sine < kMinSine) {
     if (cosine > 0.0f) return identity;  // no motion
     axis = perpendicular_axis(u0);       // antiparallel: any perpendicular axis turns u0 to u1
     arc_rad = glm::pi<float>();

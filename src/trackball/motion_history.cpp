@@ -8,8 +8,8 @@ namespace qv {
 
 void MotionHistory::add(double t_s, const glm::quat& orientation) {
   ring_[head_] = {t_s, orientation};
-  head_ = (head_ + 1) % capacity;
-  if (count_ < capacity) ++count_;
+  head_ = (head_ + 1) % kCapacity;
+  if (count_ < kCapacity) ++count_;
 }
 
 AngularVelocity MotionHistory::velocity(double t_end_s, double window_s, RotationFrame frame) const {

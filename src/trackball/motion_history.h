@@ -21,7 +21,7 @@ struct AngularVelocity {
 
 class MotionHistory {
  public:
-  static constexpr std::size_t capacity = 64;
+  static constexpr std::size_t kCapacity = 64;
 
   void clear() { count_ = 0; }
   void add(double t_s, const glm::quat& orientation);
@@ -38,9 +38,9 @@ class MotionHistory {
     double t_s;
     glm::quat q;
   };
-  const Sample& from_newest(std::size_t i) const { return ring_[(head_ + capacity - 1 - i) % capacity]; }
+  const Sample& from_newest(std::size_t i) const { return ring_[(head_ + kCapacity - 1 - i) % kCapacity]; }
 
-  std::array<Sample, capacity> ring_{};
+  std::array<Sample, kCapacity> ring_{};
   std::size_t head_ = 0;  // next slot to write
   std::size_t count_ = 0;
 };

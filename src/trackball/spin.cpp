@@ -19,9 +19,9 @@ double spin_angle_rad(double omega0_rad_s, double half_life_s, double t_s) {
 
 double spin_stop_time_s(double omega0_rad_s, double half_life_s) {
   const double speed = std::fabs(omega0_rad_s);
-  if (speed <= k_spin_stop_rad_s) return 0.0;
+  if (speed <= kSpinStopRadS) return 0.0;
   if (half_life_s <= 0.0) return std::numeric_limits<double>::infinity();
-  return half_life_s * std::log2(speed / k_spin_stop_rad_s);
+  return half_life_s * std::log2(speed / kSpinStopRadS);
 }
 
 double spin_total_angle_rad(double omega0_rad_s, double half_life_s) {

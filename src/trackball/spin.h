@@ -9,7 +9,7 @@
 namespace qv {
 
 // Below this speed a damped spin is over.
-constexpr double k_spin_stop_rad_s = 1e-4;
+constexpr double kSpinStopRadS = 1e-4;
 
 // Speed at time t_s >= 0 after release.
 double spin_speed_rad_s(double omega0_rad_s, double half_life_s, double t_s);
@@ -17,7 +17,7 @@ double spin_speed_rad_s(double omega0_rad_s, double half_life_s, double t_s);
 // Angle turned between release and t_s >= 0 (negative t_s counts as 0).
 double spin_angle_rad(double omega0_rad_s, double half_life_s, double t_s);
 
-// The time after release at which a damped spin falls below k_spin_stop_rad_s; infinity when undamped
+// The time after release at which a damped spin falls below kSpinStopRadS; infinity when undamped
 // (half_life_s == 0) with a non-zero speed, 0 when the spin starts below the stop speed.
 double spin_stop_time_s(double omega0_rad_s, double half_life_s);
 

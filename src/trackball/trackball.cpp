@@ -16,9 +16,9 @@
 namespace qv {
 namespace {
 
-constexpr double k_two_pi = 6.283185307179586476925286766559;
+constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-float radians(float deg) { return deg * static_cast<float>(k_two_pi / 360.0); }
+float radians(float deg) { return deg * static_cast<float>(kTwoPi / 360.0); }
 
 // Renormalise with sqrt on every change: mat4_cast of a non-unit quaternion is not a rotation, and float
 // increments drift by ~6e-4 over 10^6 events without it.
@@ -43,8 +43,8 @@ Trackball::Trackball() : Trackball(TrackballSettings{}) {}
 
 Trackball::Trackball(const TrackballSettings& settings) : settings_(with_surface_rules(settings)) {
   assert(validate(settings).has_value());
-  undo_.reserve(max_undo);
-  redo_.reserve(max_undo);
+  undo_.reserve(kMaxUndo);
+  redo_.reserve(kMaxUndo);
   update_ball();
 }
 
@@ -197,12 +197,12 @@ bool Trackball::move(glm::vec2 px, double t_s) {
 void Trackball::turntable_move(glm::vec2 px) {
   const glm::vec2 d = window_to_ball(px, ball_) - window_to_ball(last_px_, ball_);
   last_px_ = px;
-  const float k = k_turntable_rad_per_radius * settings_.gain;
+  const float k = kTurntableRadPerRadius * settings_.gain;
   turntable_yaw_rad_ += d.x * k;
   const float e0 = turntable_elevation0_rad_;
   float e = e0 + turntable_pitch_rad_ - d.y * k;  // dragging up tips the top away from the viewer
   if (settings_.clamp_elevation) {
-    const float quarter = k_turntable_rad_per_radius;
+    const float quarter = kTurntableRadPerRadius;
     const float now = e0 + turntable_pitch_rad_;
     e = std::clamp(e, std::min(-quarter, now), std::max(quarter, now));
   }
@@ -217,7 +217,7 @@ bool Trackball::release(glm::vec2 px, double t_s) {
   const bool changed = px != last_px_ ? move(px, t_s) : false;
   const bool turntable = settings_.mode == DragMode::turntable;
   const RotationFrame frame = turntable ? RotationFrame::object : settings_.frame;
-  AngularVelocity w = history_.velocity(t_s, spin_window_s, frame);
+  AngularVelocity w = history_.velocity(t_s, kSpinWindowS, frame);
   if (turntable) {  // the table keeps turning about the up axis; a spin about any other axis would roll
     const glm::vec3 up = up_vector(settings_.up_axis);
     const float along = glm::dot(w.axis, up);
@@ -229,7 +229,7 @@ bool Trackball::release(glm::vec2 px, double t_s) {
   end_drag();
 
   const double max_rad_s = radians(settings_.max_spin_deg_s);
-  const double flick_rad_s = std::max(k_spin_stop_rad_s, double(radians(settings_.flick_min_deg_s)));
+  const double flick_rad_s = std::max(kSpinStopRadS, double(radians(settings_.flick_min_deg_s)));
   if (settings_.spin && w.speed_rad_s > flick_rad_s && max_rad_s > 0.0) {
     spinning_ = true;
     spin_frame_ = frame;
@@ -286,7 +286,7 @@ bool Trackball::update(double t_s) {
     dt = std::max(dt, 0.0);
     spin_last_dt_s_ = dt;
     // Reduce modulo a whole turn of the quaternion (4 pi) in double, so a long spin keeps float precision.
-    const double angle = std::fmod(spin_angle_rad(spin_omega0_rad_s_, spin_half_life_s_, dt), 2.0 * k_two_pi);
+    const double angle = std::fmod(spin_angle_rad(spin_omega0_rad_s_, spin_half_life_s_, dt), 2.0 * kTwoPi);
     q_ = compose(glm::angleAxis(static_cast<float>(angle), spin_axis_), spin_q0_, spin_frame_);
   }
   if (animating_) {
@@ -327,7 +327,7 @@ bool Trackball::turn_to(const glm::quat& q) {
 }
 
 void Trackball::push_undo(const glm::quat& before) {
-  if (undo_.size() == max_undo) undo_.erase(undo_.begin());
+  if (undo_.size() == kMaxUndo) undo_.erase(undo_.begin());
   undo_.push_back(before);
   redo_.clear();
 }

@@ -41,8 +41,8 @@ struct PressOptions {
 class Trackball {
  public:
   // Spin only starts when the pointer moved within this long before release.
-  static constexpr double spin_window_s = 0.1;
-  static constexpr std::size_t max_undo = 256;
+  static constexpr double kSpinWindowS = 0.1;
+  static constexpr std::size_t kMaxUndo = 256;
 
   Trackball();
   explicit Trackball(const TrackballSettings& settings);
@@ -66,7 +66,7 @@ class Trackball {
   // axes).
   bool press(glm::vec2 px, PressOptions options, double t_s);
   bool move(glm::vec2 px, double t_s);  // ignored unless dragging (hover)
-  // Ends the drag (one undo step) and, if spin is on and the pointer moved in the last spin_window_s,
+  // Ends the drag (one undo step) and, if spin is on and the pointer moved in the last kSpinWindowS,
   // starts spinning at the measured angular velocity (clamped to max_spin_deg_s).
   bool release(glm::vec2 px, double t_s);
   // Esc: during a drag, restores the press orientation bit for bit; otherwise stops spin and snapping.

@@ -16,7 +16,7 @@ enum class UpAxis { y, z };
 inline glm::vec3 up_vector(UpAxis up) { return up == UpAxis::z ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0); }
 
 // A pointer move of one ball radius turns a quarter turn (the sphere's centre-to-rim angle).
-constexpr float k_turntable_rad_per_radius = 1.57079632679489661923f;
+constexpr float kTurntableRadPerRadius = 1.57079632679489661923f;
 
 // The elevation of the up axis as the camera sees it: atan2(u.z, u.y) for u the up axis in camera space;
 // 0 upright, +pi/2 pointing at the viewer, +-pi upside down. A turn about the camera's x axis by a adds

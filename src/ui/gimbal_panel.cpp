@@ -9,9 +9,9 @@
 
 #include "ui/value_slider.h"
 
+#include "lessons/four_gimbals.h"
+#include "lessons/gimbal_rings.h"
 #include "math/quaternion.h"
-#include "ui/four_gimbals.h"
-#include "ui/gimbal_rings.h"
 #include "ui/message_line.h"
 #include "ui/number_format.h"
 #include "ui/orientation_panel.h"

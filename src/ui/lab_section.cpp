@@ -12,7 +12,7 @@
 namespace qv {
 namespace {
 
-constexpr int k_multiples_per_row = 4;
+constexpr int kMultiplesPerRow = 4;
 
 // "sphere single incremental" -> "sphere 1x incr": the panel is narrow.
 std::string short_name(const LabVariant& v) {
@@ -74,7 +74,7 @@ void draw_multiples(const LabResult& r, float scale) {
   const float line = ImGui::GetTextLineHeight();
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (std::size_t i = 0; i < r.variants.size(); ++i) {
-    if (i % k_multiples_per_row != 0) ImGui::SameLine();
+    if (i % kMultiplesPerRow != 0) ImGui::SameLine();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(side + 8.0f * scale, side + 2.5f * line));
     draw_multiple(draw, origin, side, r.variants[i].end, short_name(r.variants[i].variant));

@@ -7,9 +7,9 @@
 
 #include <imgui.h>
 
+#include "lessons/gimbal_rings.h"
 #include "math/euler.h"
 #include "math/quaternion.h"
-#include "ui/gimbal_rings.h"
 #include "ui/message_line.h"
 #include "ui/number_format.h"
 #include "ui/orientation_input.h"

@@ -13,9 +13,9 @@
 #include <glm/vec3.hpp>
 
 #include "lab/drag_record.h"
+#include "lessons/world_segment.h"
 #include "trackball/trackball_settings.h"
 #include "ui/viewer_settings.h"
-#include "ui/world_segment.h"
 
 namespace qv {
 

@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <memory>
-#include <vector>
 
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -68,12 +66,6 @@ std::optional<int> parse_int(std::string_view text, int lo, int hi) {
   if (!v || !(*v >= lo && *v <= hi) || *v != std::floor(*v)) return std::nullopt;
   return static_cast<int>(*v);
 }
-
-// The handler's entry: both halves of what it keeps.
-struct KeptSettings {
-  PanelState* panels;
-  AxisDemoSettings* axis_demo;
-};
 
 }  // namespace
 
@@ -268,30 +260,27 @@ bool read_panel_setting_line(PanelState& s, AxisDemoSettings& a, std::string_vie
   return false;
 }
 
-void register_panel_settings_handler(PanelState* state, AxisDemoSettings* axis_demo) {
+void register_panel_settings_handler(PanelSettingsBinding* binding) {
   ImGuiID hash = ImHashStr(kTypeName);
   if (ImGui::FindSettingsHandler(kTypeName)) return;
-  // One entry per context, freed with nothing: the context's handlers outlive any hook that could.
-  static std::vector<std::unique_ptr<KeptSettings>> entries;
-  entries.push_back(std::make_unique<KeptSettings>(KeptSettings{state, axis_demo}));
   ImGuiSettingsHandler handler;
   handler.TypeName = kTypeName;
   handler.TypeHash = hash;
-  handler.UserData = entries.back().get();
+  handler.UserData = binding;
   handler.ReadOpenFn = [](ImGuiContext*, ImGuiSettingsHandler* h, const char* name) -> void* {
     return std::string_view(name) == "Panels" ? h->UserData : nullptr;
   };
   handler.ReadLineFn = [](ImGuiContext*, ImGuiSettingsHandler*, void* entry, const char* line) {
     if (!entry) return;
-    KeptSettings& kept = *static_cast<KeptSettings*>(entry);
+    PanelSettingsBinding& kept = *static_cast<PanelSettingsBinding*>(entry);
     read_panel_setting_line(*kept.panels, *kept.axis_demo, line);
   };
   handler.ApplyAllFn = [](ImGuiContext*, ImGuiSettingsHandler* h) {
-    KeptSettings& kept = *static_cast<KeptSettings*>(h->UserData);
+    PanelSettingsBinding& kept = *static_cast<PanelSettingsBinding*>(h->UserData);
     kept.panels->saved_axis_demo = *kept.axis_demo;  // what was read is what is saved
   };
   handler.WriteAllFn = [](ImGuiContext*, ImGuiSettingsHandler* h, ImGuiTextBuffer* buf) {
-    const KeptSettings& kept = *static_cast<KeptSettings*>(h->UserData);
+    const PanelSettingsBinding& kept = *static_cast<PanelSettingsBinding*>(h->UserData);
     std::string text = format_panel_settings(*kept.panels, *kept.axis_demo);
     buf->appendf("[%s][Panels]\n", kTypeName);
     buf->append(text.c_str());

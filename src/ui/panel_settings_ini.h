@@ -20,8 +20,16 @@ std::string format_panel_settings(const PanelState& state, const AxisDemoSetting
 // One line of the entry; returns false when it was skipped (unknown key or unusable value).
 bool read_panel_setting_line(PanelState& state, AxisDemoSettings& axis_demo, std::string_view line);
 
+// What the handler reads into and writes from. Its owner keeps it as long as the ImGui context (ImGuiLayer
+// holds one beside the context it makes).
+struct PanelSettingsBinding {
+  PanelState* panels = nullptr;
+  AxisDemoSettings* axis_demo = nullptr;
+};
+
 // Registers the handler with the current ImGui context, once (later calls do nothing). Call before the
-// first ImGui::NewFrame, which is when ImGui reads the ini file; both must outlive the context.
-void register_panel_settings_handler(PanelState* state, AxisDemoSettings* axis_demo);
+// first ImGui::NewFrame, which is when ImGui reads the ini file; the binding and what it points to must
+// outlive the context.
+void register_panel_settings_handler(PanelSettingsBinding* binding);
 
 }  // namespace qv

@@ -11,17 +11,17 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
-#include "ui/drift_experiment.h"
-#include "ui/euler_demo.h"
-#include "ui/gimbal_presets.h"
-#include "ui/interpolation_player.h"
+#include "lessons/drift_experiment.h"
+#include "lessons/euler_demo.h"
+#include "lessons/gimbal_presets.h"
+#include "lessons/interpolation_player.h"
+#include "lessons/world_segment.h"
 #include "ui/lab_section.h"
 #include "ui/panel_layout.h"
 #include "ui/quaternion_calculator.h"
 #include "ui/quaternion_space_panel.h"
 #include "ui/trackball_lessons.h"
 #include "ui/viewer_settings.h"
-#include "ui/world_segment.h"
 
 namespace qv {
 

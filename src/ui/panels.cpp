@@ -3,12 +3,12 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // MarkIniSettingsDirty: panel choices live in imgui.ini
 
+#include "lessons/interpolation_player.h"
 #include "ui/axis_panel.h"
 #include "ui/basis_panel.h"
 #include "ui/drift_panel.h"
 #include "ui/gimbal_panel.h"
 #include "ui/interpolation_panel.h"
-#include "ui/interpolation_player.h"
 #include "ui/lab_section.h"
 #include "ui/model_panel.h"
 #include "ui/orientation_panel.h"

@@ -8,8 +8,8 @@
 
 #include <vector>
 
+#include "lessons/quaternion_space.h"
 #include "ui/panel_context.h"
-#include "ui/quaternion_space.h"
 
 namespace qv {
 

@@ -11,13 +11,12 @@ namespace qv {
 
 class DoubleClick {
  public:
-  static constexpr double k_max_interval_s = 0.3;
-  static constexpr float k_max_distance = 4.0f;  // the second press must land this close to the first
+  static constexpr double kMaxIntervalS = 0.3;
+  static constexpr float kMaxDistance = 4.0f;  // the second press must land this close to the first
 
   // A left press at t_s, px: true when it completes a double-click.
   bool press(double t_s, glm::vec2 px) {
-    const bool second =
-        last_s_ >= 0.0 && t_s - last_s_ < k_max_interval_s && glm::length(px - last_px_) < k_max_distance;
+    const bool second = last_s_ >= 0.0 && t_s - last_s_ < kMaxIntervalS && glm::length(px - last_px_) < kMaxDistance;
     last_s_ = second ? -1.0 : t_s;
     last_px_ = px;
     return second;

@@ -18,7 +18,7 @@ bool panels_keep_key(const InputEvent& key, bool pointer_over_panel, bool text_f
 
 TypingFilter::Outcome TypingFilter::add(const InputEvent& key) {
   const double t = key.time_s;
-  const bool follows = t - last_s_ < max_gap_s;
+  const bool follows = t - last_s_ < kMaxGapS;
   const bool repeat = follows && key.key == last_key_;
   last_s_ = t;
   last_key_ = key.key;
@@ -32,9 +32,9 @@ TypingFilter::Outcome TypingFilter::add(const InputEvent& key) {
   held_.push_back(key);
   if (!repeat || held_.size() == 1) {
     ++counted_;
-    due_s_ = t + max_gap_s;
+    due_s_ = t + kMaxGapS;
   }
-  if (counted_ < burst_keys) return Outcome::held;
+  if (counted_ < kBurstKeys) return Outcome::held;
   in_burst_ = true;
   dropped_ = static_cast<int>(held_.size());
   held_.clear();

@@ -1,8 +1,8 @@
 // typing_filter.h: which keys are mode keys. Keys act on what is under the pointer: a key that types a
 // character (text_key: a letter, a digit, space, - = . /) reaches the 3D view only while the pointer is
 // over it, never over a panel; every other key (with Ctrl or Alt, an F-key, Esc, Tab, Enter, the arrows)
-// works everywhere. Over the view a text key is held for max_gap_s: a run of burst_keys or more text keys,
-// each less than max_gap_s after the one before (so 4 come within 0.3 s, faster than a person presses mode
+// works everywhere. Over the view a text key is held for kMaxGapS: a run of kBurstKeys or more text keys,
+// each less than kMaxGapS after the one before (so 4 come within 0.3 s, faster than a person presses mode
 // keys), is typing that missed its field and is dropped whole. The decision uses only the events' own
 // times, so a recorded script replays it exactly.
 #pragma once
@@ -22,8 +22,8 @@ bool panels_keep_key(const InputEvent& key, bool pointer_over_panel, bool text_f
 
 class TypingFilter {
  public:
-  static constexpr double max_gap_s = 0.1;
-  static constexpr int burst_keys = 4;
+  static constexpr double kMaxGapS = 0.1;
+  static constexpr int kBurstKeys = 4;
 
   // now: an auto-repeat of a key already taken as a mode key (it acts at once); held: wait for take_due;
   // dropped: part of a burst.
@@ -31,7 +31,7 @@ class TypingFilter {
   // A text key over the view. Call take_due(key.time_s) first. A key equal to the one before it (an
   // auto-repeat) shares that key's fate and does not count towards a burst.
   Outcome add(const InputEvent& key);
-  // The held keys due at t_s (no key followed within max_gap_s): mode keys, oldest first. `due_s` is when
+  // The held keys due at t_s (no key followed within kMaxGapS): mode keys, oldest first. `due_s` is when
   // they fell due, the time they act at (the window's frame and a replay's next line agree on it).
   std::vector<InputEvent> take_due(double t_s, double& due_s);
   // Every held key at once, due or not (no input follows).

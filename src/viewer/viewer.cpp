@@ -101,13 +101,13 @@ bool Viewer::moving_by_itself() const {
          (settings_.axis_demo.enabled && settings_.axis_demo.animate);
 }
 
-bool Viewer::in_motion(double t_s) const { return moving_by_itself() || t_s - last_motion_s_ < still_delay_s; }
+bool Viewer::in_motion(double t_s) const { return moving_by_itself() || t_s - last_motion_s_ < kStillDelayS; }
 
 double Viewer::still_frame_at_s() const {
   if (!shown_interactive_ || trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
       last_motion_s_ < 0.0)
     return -1.0;
-  return last_motion_s_ + still_delay_s;
+  return last_motion_s_ + kStillDelayS;
 }
 
 void Viewer::set_status(const std::string& text) {
@@ -199,7 +199,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
     }
   }
   const bool changed = dirty_;
-  // A change by the pointer or the wheel keeps the frames interactive for still_delay_s; a release ends
+  // A change by the pointer or the wheel keeps the frames interactive for kStillDelayS; a release ends
   // the motion at once (a flick's spin keeps it going by itself).
   if (changed && (e.type == T::move || e.type == T::scroll) &&
       (trackball_.dragging() || panning_ || e.type == T::scroll))
@@ -323,9 +323,9 @@ void Viewer::advance(double t_s) {
   perform_due_keys(t_s);
   if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
   if (std::optional<InteractionMesh> prepared = lod_builder_.poll()) apply_levels(std::move(*prepared));
-  if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > status_lifetime_s) set_status("");
+  if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > kStatusLifetimeS) set_status("");
 
-  if (!flash_.empty() && now_s_ - flash_since_s_ > flash_lifetime_s) {
+  if (!flash_.empty() && now_s_ - flash_since_s_ > kFlashLifetimeS) {
     flash_.clear();
     dirty_ = true;
   }

@@ -17,6 +17,7 @@
 #include "gltf/load_model.h"
 #include "input/input_event.h"
 #include "lab/drag_record.h"
+#include "lessons/world_segment.h"
 #include "render/draw_region.h"
 #include "render/gpu_mesh.h"
 #include "render/line_renderer.h"
@@ -26,7 +27,6 @@
 #include "ui/panel_context.h"
 #include "ui/panel_state.h"
 #include "ui/viewer_settings.h"
-#include "ui/world_segment.h"
 #include "viewer/camera.h"
 #include "viewer/double_click.h"
 #include "viewer/frame_quality.h"
@@ -67,14 +67,14 @@ class Viewer {
   // The file camera the view looks through (CameraState::file_camera), or nullptr for the framing.
   const CameraSummary* active_file_camera() const;
   const std::vector<std::string>& model_warnings() const { return warnings_; }
-  // The last error or notice, for the status line. A notice expires status_lifetime_s after it was set
+  // The last error or notice, for the status line. A notice expires kStatusLifetimeS after it was set
   // (advance() clears it) or is replaced when its fact changes; "loading ..." lasts while the load runs.
-  static constexpr double status_lifetime_s = 5.0;
+  static constexpr double kStatusLifetimeS = 5.0;
   const std::string& status() const { return status_; }
   void set_status(const std::string& text);
   // A short message on the view naming the state a toggle key just set ("surface: Bell's sheet"); it
-  // lasts flash_lifetime_s.
-  static constexpr double flash_lifetime_s = 1.5;
+  // lasts kFlashLifetimeS.
+  static constexpr double kFlashLifetimeS = 1.5;
   const std::string& flash() const { return flash_; }
   // Whether any input (a press, a key, the wheel, a drop) arrived: the first screen shows "H: keys" until then.
   bool had_input() const { return had_input_; }
@@ -90,7 +90,7 @@ class Viewer {
   // The one entry for input, from the window and from a replayed event script alike. ui_captured_mouse /
   // keyboard: Dear ImGui took this event (the pointer is over a panel, a text field has the keyboard).
   // Keys act on what is under the pointer and a burst of typing is no mode keys (typing_filter.h): a
-  // letter key acts max_gap_s after it came, in handle() or advance().
+  // letter key acts kMaxGapS after it came, in handle() or advance().
   // Returns whether the event changed anything the picture shows.
   bool handle(const InputEvent& event, bool ui_captured_mouse = false, bool ui_captured_keyboard = false);
   void perform(ViewerAction action, double t_s);
@@ -130,8 +130,8 @@ class Viewer {
   void set_scene_layers(bool on) { scene_layers_ = on; }
   InteractiveQuality& interactive_quality() { return interactive_quality_; }
   // How long the picture must rest before the still frame replaces the interactive one.
-  static constexpr double still_delay_s = 0.1;
-  // Something moves: a drag or pan whose last change is younger than still_delay_s, a wheel zoom as
+  static constexpr double kStillDelayS = 0.1;
+  // Something moves: a drag or pan whose last change is younger than kStillDelayS, a wheel zoom as
   // young, a spin, a snap, an animation.
   bool in_motion(double t_s) const;
   // A spin, a snap or an animation runs: motion that continues without input.

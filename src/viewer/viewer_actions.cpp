@@ -45,7 +45,7 @@ void Viewer::handle_key(const InputEvent& e, bool pointer_over_panel, bool text_
     case TypingFilter::Outcome::held: break;
     case TypingFilter::Outcome::dropped:
       set_status("typing ignored: " + std::to_string(typing_.dropped()) + " keys less than " +
-                 std::to_string(static_cast<int>(TypingFilter::max_gap_s * 1000)) +
+                 std::to_string(static_cast<int>(TypingFilter::kMaxGapS * 1000)) +
                  " ms apart are text, not mode keys (click a field to type into it)");
       break;
   }

@@ -15,14 +15,13 @@
 
 namespace {
 
-const char* k_header =
+const char* kHeader =
     R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)"
     R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],"bufferViews":[{"buffer":0,"byteLength":36}],)"
     R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)";
 
 std::string many_primitives(int n) {
-  std::string doc =
-      std::string(k_header) + R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[)";
+  std::string doc = std::string(kHeader) + R"("scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[)";
   for (int i = 0; i < n; ++i) doc += std::string(i ? "," : "") + R"({"attributes":{"POSITION":0}})";
   return doc + "]}]}";
 }
@@ -34,7 +33,7 @@ std::string many_nodes(int n) {
              std::to_string(i / 1000) + ",0]}";
     roots += std::string(i ? "," : "") + std::to_string(i);
   }
-  return std::string(k_header) + R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"scenes":[{"nodes":[)" +
+  return std::string(kHeader) + R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"scenes":[{"nodes":[)" +
          roots + "]}],\"nodes\":[" + nodes + "]}";
 }
 

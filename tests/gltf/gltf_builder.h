@@ -83,7 +83,7 @@ class GltfBuilder {
 };
 
 // A 1x1 opaque white PNG as a data URI.
-inline const char* const k_white_png_uri =
+inline const char* const kWhitePngUri =
     "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8/5+hHgAHggJ/"
     "PchI7wAAAABJRU5ErkJggg==";
 

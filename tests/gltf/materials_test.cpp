@@ -22,7 +22,7 @@ using test::temp_folder;
 // A triangle drawn with material 0 of `materials` (JSON), with a 1x1 PNG as texture 0.
 Expected<LoadedModel> load_with_materials(const std::string& name, const std::string& materials) {
   const std::string path = temp_folder(name) + "/model.gltf";
-  test::write_textured_triangle(path, std::string("\"images\":[{\"uri\":\"") + test::k_white_png_uri +
+  test::write_textured_triangle(path, std::string("\"images\":[{\"uri\":\"") + test::kWhitePngUri +
                                           "\"}],\"textures\":[{\"source\":0}],\"materials\":" + materials);
   return load_model(path);
 }

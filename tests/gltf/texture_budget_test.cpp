@@ -21,8 +21,7 @@ template <typename Source, typename Sampler>
 Expected<LoadedModel> load_textures(const std::string& name, int count, int images, Source source, Sampler sampler,
                                     const LoadOptions& options = {}) {
   std::string image_list, textures, materials;
-  for (int i = 0; i < images; ++i)
-    image_list += std::string(i ? "," : "") + "{\"uri\":\"" + test::k_white_png_uri + "\"}";
+  for (int i = 0; i < images; ++i) image_list += std::string(i ? "," : "") + "{\"uri\":\"" + test::kWhitePngUri + "\"}";
   for (int i = 0; i < count; ++i) {
     textures += std::string(i ? "," : "") + "{\"source\":" + std::to_string(source(i)) +
                 (sampler(i) >= 0 ? ",\"sampler\":" + std::to_string(sampler(i)) : "") + "}";

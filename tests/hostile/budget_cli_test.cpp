@@ -19,15 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string k_bin = QUATVIEW_BINARY;
-const std::string k_model = QUATVIEW_BUNDLED_MODEL;
-const std::string k_corpus = std::string(HOSTILE_CORPUS_DIR) + "/models/";
+const std::string kBin = QUATVIEW_BINARY;
+const std::string kModel = QUATVIEW_BUNDLED_MODEL;
+const std::string kCorpus = std::string(HOSTILE_CORPUS_DIR) + "/models/";
 // Under ASan the shadow memory inflates RSS and virtual size: memory bounds are checked in plain builds.
-constexpr bool k_sanitized = QUATVIEW_SANITIZED;
+constexpr bool kSanitized = QUATVIEW_SANITIZED;
 
 std::string q(const std::string& word) { return shell_quote(word); }
 ProcessRun quatview(const std::string& arguments, const std::string& prefix = "") {
-  return run_process(prefix + "exec " + q(k_bin) + " " + arguments, 120.0);
+  return run_process(prefix + "exec " + q(kBin) + " " + arguments, 120.0);
 }
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -37,22 +37,22 @@ void write_text(const std::string& path, const std::string& text) { std::ofstrea
 
 TEST(Budgets, FortyTexturesOfOneLargeImageDecodeItOnce) {
   // Before: a decode per texture, 40 x 256 MiB.
-  const ProcessRun r = quatview("info " + q(k_corpus + "texture_shared_8192.glb") + " --no-levels");
+  const ProcessRun r = quatview("info " + q(kCorpus + "texture_shared_8192.glb") + " --no-levels");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "textures:     40 (1 decoded)")) << r.output;
   // One 8192² RGBA image is 256 MiB; decoding it holds stb's output and its copy.
-  if (!k_sanitized) {
+  if (!kSanitized) {
     EXPECT_LT(r.max_rss_kib, 800 * 1024) << r.max_rss_kib << " KiB";
   }
 }
 
 TEST(Budgets, ADracoHeaderThatLiesIsRefusedBeforeLibdracoSizesAnything) {
   // An 85-byte stream declaring 10^8 triangles: libdraco alone spent 2.3 GB and 15 s on it before failing.
-  const ProcessRun r = quatview("info " + q(k_corpus + "draco_header_faces.glb"));
+  const ProcessRun r = quatview("info " + q(kCorpus + "draco_header_faces.glb"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "the stream declares 100000000 triangles")) << r.output;
   EXPECT_LT(r.seconds, 5.0);
-  if (!k_sanitized) {
+  if (!kSanitized) {
     EXPECT_LT(r.max_rss_kib, 200 * 1024) << r.max_rss_kib << " KiB";
   }
 }
@@ -70,7 +70,7 @@ TEST(Budgets, AReplayPastItsWorkBudgetIsRefusedBeforeItRuns) {
   }
   const std::string events = folder.file("clicks.jsonl"), png = folder.file("out.png");
   write_text(events, script);
-  const ProcessRun r = quatview("render " + q(k_model) + " --script " + q(events) + " -o " + q(png));
+  const ProcessRun r = quatview("render " + q(kModel) + " --script " + q(events) + " -o " + q(png));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "the script's 20 double-clicks and the pictures draw 21 frames of 8192x8192"))
       << r.output;
@@ -80,12 +80,12 @@ TEST(Budgets, AReplayPastItsWorkBudgetIsRefusedBeforeItRuns) {
 }
 
 TEST(Budgets, APictureWhoseMemoryCannotBeHadIsOutOfMemoryNeverACrash) {
-  if (k_sanitized) GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v cannot apply";
+  if (kSanitized) GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v cannot apply";
   TempFolder folder;
   const std::string png = folder.file("big.png");
   // 1 GB: before, SIGSEGV inside OSMesa (exit 139); 200 MB: before, "needs Mesa's OSMesa".
   for (const char* limit : {"1000000", "200000"}) {
-    const ProcessRun r = quatview("render " + q(k_model) + " -o " + q(png) + " --size 8192x8192",
+    const ProcessRun r = quatview("render " + q(kModel) + " -o " + q(png) + " --size 8192x8192",
                                   std::string("ulimit -v ") + limit + "; ");
     EXPECT_EQ(r.exit_code, 2) << limit << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, "out of memory")) << limit << "\n" << r.output;
@@ -135,7 +135,7 @@ TEST(OutsideText, NoOutputHoldsAControlByteButTheNewline) {
       {"render", "render " + q(model) + " -o " + q(png) + " --size 16x16"},
       {"generate", "generate aircraft -o " + q(glb)},
       // GLFW's error names the display it could not open.
-      {"the window", "env DISPLAY=" + q("\x1b[2J\r\n:77") + " " + q(k_bin) + " " + q(model)},
+      {"the window", "env DISPLAY=" + q("\x1b[2J\r\n:77") + " " + q(kBin) + " " + q(model)},
   };
   for (const auto& run : runs) {
     const ProcessRun r = run.what == "the window" ? run_process("exec " + run.command, 60.0) : quatview(run.command);

@@ -76,8 +76,8 @@ TEST_F(Hostile, NonRegularOutputsAreRefusedAndLeftInPlace) {
   for (const std::string& out :
        {std::string("/dev/null"), fifo, file("folder"), file("link-to-pipe"), file("link-to-null"), file("dangling")}) {
     for (const std::string& command :
-         {"render " + q(k_model) + " --size 32x32 -o " + q(out),
-          "render " + q(k_model) + " --size 32x32 -o " + q(file("ok.png")) + " --state-out " + q(out)}) {
+         {"render " + q(kModel) + " --size 32x32 -o " + q(out),
+          "render " + q(kModel) + " --size 32x32 -o " + q(file("ok.png")) + " --state-out " + q(out)}) {
       const ProcessRun r = quatview(command, 20);
       EXPECT_FALSE(r.timed_out) << command;
       EXPECT_EQ(r.exit_code, 3) << command << "\n" << r.output;
@@ -113,9 +113,9 @@ TEST_F(Hostile, NonRegularOutputsAreRefusedAndLeftInPlace) {
 }
 
 TEST_F(Hostile, ASymlinkToARegularFileStaysALinkAndItsTargetIsReplaced) {
-  ASSERT_EQ(quatview("render " + q(k_model) + " --size 16x16 -o " + q(file("real.png"))).exit_code, 0);
+  ASSERT_EQ(quatview("render " + q(kModel) + " --size 16x16 -o " + q(file("real.png"))).exit_code, 0);
   fs::create_symlink(file("real.png"), file("link.png"));
-  const ProcessRun r = quatview("render " + q(k_model) + " --size 20x10 -o " + q(file("link.png")));
+  const ProcessRun r = quatview("render " + q(kModel) + " --size 20x10 -o " + q(file("link.png")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::is_symlink(file("link.png")));
   const Expected<Image> image = read_png(file("real.png"));
@@ -127,7 +127,7 @@ TEST_F(Hostile, ASymlinkToARegularFileStaysALinkAndItsTargetIsReplaced) {
 
 TEST_F(Hostile, AFailedRenderLeavesTheExistingPngAsItWas) {
   const std::string png = file("out.png");
-  ASSERT_EQ(quatview("render " + q(k_model) + " --size 64x64 -o " + q(png)).exit_code, 0);
+  ASSERT_EQ(quatview("render " + q(kModel) + " --size 64x64 -o " + q(png)).exit_code, 0);
   const std::string before = file_sha256(png);
   write_text(file("broken.gltf"), "{\"asset\":{\"version\":\"2.0\"},\"meshes\":[{\"primitives\":[]}]}");
   const ProcessRun broken = quatview("render " + q(file("broken.gltf")) + " -o " + q(png));
@@ -140,15 +140,15 @@ TEST_F(Hostile, AFailedRenderLeavesTheExistingPngAsItWas) {
 // in the middle of the file, as a full disk gives.
 TEST_F(Hostile, AWriteThatFailsMidwayLeavesTheOldFileAndNoTemporary) {
   const std::string png = file("out.png"), glb = file("sphere.glb"), state = file("state.json");
-  ASSERT_EQ(quatview("render " + q(k_model) + " --size 32x32 -o " + q(png)).exit_code, 0);
+  ASSERT_EQ(quatview("render " + q(kModel) + " --size 32x32 -o " + q(png)).exit_code, 0);
   ASSERT_EQ(quatview("generate aircraft -o " + q(glb)).exit_code, 0);
   write_text(state, "{\"old\":true}\n");
   const std::set<std::string> names = names_in(folder_.path());
   const std::string hashes[] = {file_sha256(png), file_sha256(glb), file_sha256(state)};
   auto limited = [&](const std::string& arguments) {
-    return run_process("trap '' XFSZ; ulimit -f 16; exec " + shell_quote(k_bin) + " " + arguments, 60);
+    return run_process("trap '' XFSZ; ulimit -f 16; exec " + shell_quote(kBin) + " " + arguments, 60);
   };
-  const ProcessRun big_png = limited("render " + q(k_model) + " --size 512x512 -o " + q(png));
+  const ProcessRun big_png = limited("render " + q(kModel) + " --size 512x512 -o " + q(png));
   EXPECT_EQ(big_png.exit_code, 3) << big_png.output;
   EXPECT_TRUE(contains(big_png.output, "File too large")) << big_png.output;
   const ProcessRun big_glb = limited("generate sphere --triangles 20000 -o " + q(glb));
@@ -156,8 +156,8 @@ TEST_F(Hostile, AWriteThatFailsMidwayLeavesTheOldFileAndNoTemporary) {
   // STATE.json is written inside the render; its failure is an output that could not be written, the
   // file kept.
   const ProcessRun state_run =
-      run_process("trap '' XFSZ; ulimit -f 1; exec " + shell_quote(k_bin) + " render " + q(k_model) +
-                      " --size 8x8 -o " + q(file("small.png")) + " --state-out " + q(state),
+      run_process("trap '' XFSZ; ulimit -f 1; exec " + shell_quote(kBin) + " render " + q(kModel) + " --size 8x8 -o " +
+                      q(file("small.png")) + " --state-out " + q(state),
                   60);
   EXPECT_EQ(state_run.exit_code, 3) << state_run.output;
   EXPECT_EQ(file_sha256(png), hashes[0]);
@@ -178,7 +178,7 @@ TEST_F(Hostile, AKilledWriterLeavesTheOldFileOrTheCompleteNewOne) {
   for (int i = 0; i < 12; ++i) {
     const int delay_ms = 20 + 40 * i;
     const char* signal = i % 2 ? "TERM" : "KILL";
-    const std::string line = shell_quote(k_bin) + " generate sphere --triangles 1000000 -o " + q(glb) +
+    const std::string line = shell_quote(kBin) + " generate sphere --triangles 1000000 -o " + q(glb) +
                              " >/dev/null 2>&1 & pid=$!; sleep " + std::to_string(delay_ms / 1000.0) + "; kill -" +
                              signal + " $pid 2>/dev/null; wait $pid; true";
     run_process("exec sh -c " + shell_quote(line), 60);
@@ -201,7 +201,7 @@ TEST_F(Hostile, ParallelRendersToOnePathEachLeaveACompleteFile) {
   std::string line;
   for (int i = 0; i < 8; ++i) {
     const std::string size = std::to_string(40 + 8 * i) + "x" + std::to_string(30 + 2 * i);
-    line += "(" + shell_quote(k_bin) + " render " + q(k_model) + " --size " + size + " -o " + q(png) +
+    line += "(" + shell_quote(kBin) + " render " + q(kModel) + " --size " + size + " -o " + q(png) +
             " >/dev/null 2>&1; echo $? > " + q(file("code" + std::to_string(i))) + ") & ";
   }
   const ProcessRun r = run_process("exec sh -c " + shell_quote(line + "wait"), 120);
@@ -220,7 +220,7 @@ TEST_F(Hostile, ParallelRendersToOnePathEachLeaveACompleteFile) {
   ASSERT_LT(i, 8);
   EXPECT_EQ(image->height, 30 + 2 * i);
   // Byte for byte the file that writer makes alone.
-  ASSERT_EQ(quatview("render " + q(k_model) + " --size " + std::to_string(image->width) + "x" +
+  ASSERT_EQ(quatview("render " + q(kModel) + " --size " + std::to_string(image->width) + "x" +
                      std::to_string(image->height) + " -o " + q(file("alone.png")))
                 .exit_code,
             0);

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 TEST_F(Hostile, StdoutThatCannotBeWrittenExitsThree) {
   for (const std::string& redirect : {std::string(">/dev/full"), std::string(">&-")}) {
     for (const std::string& command :
-         {std::string("rotation convert quat:1,0,0,0"), "info " + q(k_model),
-          "render " + q(k_model) + " --size 8x8 -o " + q(file("out.png")), std::string("rotation --help")}) {
+         {std::string("rotation convert quat:1,0,0,0"), "info " + q(kModel),
+          "render " + q(kModel) + " --size 8x8 -o " + q(file("out.png")), std::string("rotation --help")}) {
       const ProcessRun r = quatview(command + " " + redirect);
       EXPECT_EQ(r.exit_code, 3) << command << " " << redirect << "\n" << r.output;
       EXPECT_TRUE(contains(r.output, "cannot write to standard output")) << r.output;
@@ -29,7 +29,7 @@ TEST_F(Hostile, StdoutThatCannotBeWrittenExitsThree) {
 }
 
 TEST_F(Hostile, OutputsThatCannotBeWrittenExitThreeAndBadInputTwo) {
-  const ProcessRun png = quatview("render " + q(k_model) + " -o /nonexistent/dir/out.png");
+  const ProcessRun png = quatview("render " + q(kModel) + " -o /nonexistent/dir/out.png");
   EXPECT_EQ(png.exit_code, 3) << png.output;
   const ProcessRun glb = quatview("generate aircraft -o /nonexistent/dir/plane.glb");
   EXPECT_EQ(glb.exit_code, 3) << glb.output;
@@ -38,9 +38,9 @@ TEST_F(Hostile, OutputsThatCannotBeWrittenExitThreeAndBadInputTwo) {
 }
 
 TEST_F(Hostile, RunningOutOfMemoryIsOneLineNotAnAbort) {
-  if (k_sanitized) GTEST_SKIP() << "ASan needs terabytes of address space; ulimit -v stops it starting";
+  if (kSanitized) GTEST_SKIP() << "ASan needs terabytes of address space; ulimit -v stops it starting";
   const ProcessRun r = run_process(
-      "ulimit -v 150000; exec " + shell_quote(k_bin) + " generate sphere --triangles 5000000 -o " + q(file("s.glb")),
+      "ulimit -v 150000; exec " + shell_quote(kBin) + " generate sphere --triangles 5000000 -o " + q(file("s.glb")),
       60);
   EXPECT_EQ(r.signal, 0) << r.output;
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -64,8 +64,8 @@ TEST_F(Hostile, ControlCharactersInInputAreEscaped) {
   const std::string esc = "$'\\033[31mred\\033[0m\\n\\a'";  // a shell ANSI-C string: ESC, newline, BEL
   for (const std::string& command :
        {"rotation convert quat:" + esc, "render " + esc + ".glb -o " + q(file("out.png")), "info " + esc,
-        "render " + q(k_model) + " -o " + q(file("out.png")) + " --bogus" + esc, "frobnicate" + esc}) {
-    const ProcessRun r = run_process("exec bash -c " + shell_quote(shell_quote(k_bin) + " " + command), 20);
+        "render " + q(kModel) + " -o " + q(file("out.png")) + " --bogus" + esc, "frobnicate" + esc}) {
+    const ProcessRun r = run_process("exec bash -c " + shell_quote(shell_quote(kBin) + " " + command), 20);
     EXPECT_NE(r.exit_code, 0) << command;
     EXPECT_FALSE(contains(r.output, "\033")) << command << "\n" << r.output;
     EXPECT_FALSE(contains(r.output, "\a")) << command;

@@ -12,8 +12,8 @@
 
 namespace qv {
 
-inline const std::string k_quatview = QUATVIEW_BINARY;
-inline const std::string k_bundled_model = QUATVIEW_BUNDLED_MODEL;
+inline const std::string kQuatview = QUATVIEW_BINARY;
+inline const std::string kBundledModel = QUATVIEW_BUNDLED_MODEL;
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -26,12 +26,12 @@ TEST_F(Hostile, ScriptsThatAreNotRegularFilesAreRefusedAtOnce) {
     std::string path, message;
   } cases[] = {{fifo, "FIFO"}, {"/dev/zero", "character device"}, {file("folder.jsonl"), "directory"}};
   for (const auto& c : cases) {
-    const ProcessRun r = quatview("render " + q(k_model) + " -o " + q(file("out.png")) + " --script " + q(c.path), 20);
+    const ProcessRun r = quatview("render " + q(kModel) + " -o " + q(file("out.png")) + " --script " + q(c.path), 20);
     EXPECT_FALSE(r.timed_out) << c.path;
     EXPECT_EQ(r.exit_code, 2) << c.path << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, c.message)) << r.output;
     EXPECT_EQ(line_count(r.output), 1) << r.output;
-    if (!k_sanitized) {
+    if (!kSanitized) {
       EXPECT_LT(r.max_rss_kib, 512 * 1024) << c.path;
     }
   }
@@ -42,11 +42,11 @@ TEST_F(Hostile, AHugeSparseScriptIsRefusedBeforeItIsRead) {
   const std::string script = file("huge.jsonl");
   { std::ofstream touch(script); }
   fs::resize_file(script, 1ull << 30);  // 1 GiB of holes: costs no disk
-  const ProcessRun r = quatview("render " + q(k_model) + " -o " + q(file("out.png")) + " --script " + q(script), 20);
+  const ProcessRun r = quatview("render " + q(kModel) + " -o " + q(file("out.png")) + " --script " + q(script), 20);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "is larger than 67108864 bytes")) << r.output;
   EXPECT_LT(r.seconds, 10.0);
-  if (!k_sanitized) {
+  if (!kSanitized) {
     EXPECT_LT(r.max_rss_kib, 256 * 1024);
   }
 }
@@ -58,17 +58,17 @@ TEST_F(Hostile, TooManyEventsAndOverlongLinesAreRefusedWithinBoundedMemory) {
     const std::string line = "{\"t\":0,\"event\":\"frame\"}\n";
     for (int i = 0; i < 1000001; ++i) out << line;
   }
-  const ProcessRun r = quatview("render " + q(k_model) + " -o " + q(file("out.png")) + " --script " + q(many), 60);
+  const ProcessRun r = quatview("render " + q(kModel) + " -o " + q(file("out.png")) + " --script " + q(many), 60);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "line 1000001: more than 1000000 events")) << r.output;
-  if (!k_sanitized) {
+  if (!kSanitized) {
     EXPECT_LT(r.max_rss_kib, 512 * 1024);
   }
 
   const std::string long_line = file("long.jsonl");
   write_text(long_line, "{\"t\":0,\"event\":\"frame\"}\n{\"t\":0,\"event\":\"frame\",\"x\":\"" +
                             std::string(1 << 20, 'a') + "\"}\n");
-  const ProcessRun l = quatview("render " + q(k_model) + " -o " + q(file("out.png")) + " --script " + q(long_line));
+  const ProcessRun l = quatview("render " + q(kModel) + " -o " + q(file("out.png")) + " --script " + q(long_line));
   EXPECT_EQ(l.exit_code, 2) << l.output;
   EXPECT_TRUE(contains(l.output, "line 2 is longer than 65536 bytes")) << l.output;
 }
@@ -76,20 +76,20 @@ TEST_F(Hostile, TooManyEventsAndOverlongLinesAreRefusedWithinBoundedMemory) {
 TEST_F(Hostile, RenderSizeIsCappedForTheFlagAndForScriptSizeLines) {
   const std::string script = file("size.jsonl");
   write_text(script, "{\"t\":0,\"event\":\"frame\"}\n{\"t\":0,\"event\":\"size\",\"width\":16384,\"height\":16384}\n");
-  const ProcessRun s = quatview("render " + q(k_model) + " -o " + q(file("out.png")) + " --script " + q(script), 30);
+  const ProcessRun s = quatview("render " + q(kModel) + " -o " + q(file("out.png")) + " --script " + q(script), 30);
   EXPECT_EQ(s.exit_code, 2) << s.output;
   EXPECT_TRUE(contains(s.output, "line 2: 16384x16384 is over the render-size cap")) << s.output;
   EXPECT_TRUE(contains(s.output, "67108864 pixels")) << s.output;
-  if (!k_sanitized) {
+  if (!kSanitized) {
     EXPECT_LT(s.max_rss_kib, 512 * 1024);
   }
   for (const char* size : {"65536x65536", "16384x8192", "0x10"}) {
-    const ProcessRun r = quatview("render " + q(k_model) + " -o " + q(file("out.png")) + " --size " + size);
+    const ProcessRun r = quatview("render " + q(kModel) + " -o " + q(file("out.png")) + " --size " + size);
     EXPECT_EQ(r.exit_code, 2) << size << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, "at most 16384 per side and 67108864 pixels")) << r.output;
   }
   // The largest square the cap allows still renders.
-  EXPECT_EQ(quatview("render " + q(k_model) + " -o " + q(file("big.png")) + " --size 8192x8192", 120).exit_code, 0);
+  EXPECT_EQ(quatview("render " + q(kModel) + " -o " + q(file("big.png")) + " --size 8192x8192", 120).exit_code, 0);
   EXPECT_FALSE(fs::exists(file("out.png")));
 }
 
@@ -134,7 +134,7 @@ TEST_F(Hostile, ASymlinkLeavingTheModelFolderIsRefused) {
   fs::create_symlink("../elsewhere/secret.bin", file("model/relative.bin"));
   for (const char* link : {"absolute.bin", "relative.bin", "../elsewhere/secret.bin"}) {
     std::string doc = triangle_gltf();
-    const std::string buffer = k_triangle_buffer;
+    const std::string buffer = kTriangleBuffer;
     doc.replace(doc.find(buffer), buffer.size(), std::string("{\"byteLength\":36,\"uri\":\"") + link + "\"}");
     write_text(file("model/scene.gltf"), doc);
     const ProcessRun r = quatview("info " + q(file("model/scene.gltf")));
@@ -185,7 +185,7 @@ TEST_F(Hostile, CountsArePrintedUnsigned) {
   const std::string sparse =
       R"(,"sparse":{"count":2147483648,"indices":{"bufferView":0,"componentType":5125},"values":{"bufferView":0}})";
   std::string doc = triangle_gltf();
-  const std::string accessor = k_triangle_accessor;
+  const std::string accessor = kTriangleAccessor;
   std::string with_sparse = accessor;
   with_sparse.insert(with_sparse.size() - 1, sparse);
   doc.replace(doc.find(accessor), accessor.size(), with_sparse);
@@ -203,7 +203,7 @@ TEST_F(Hostile, AModelOverTheByteCapIsRefusedFromItsSizeAlone) {
   const ProcessRun r = quatview("info " + q(model), 20);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "is 2147483649 bytes, over the 2147483648-byte cap")) << r.output;
-  if (!k_sanitized) {
+  if (!kSanitized) {
     EXPECT_LT(r.max_rss_kib, 256 * 1024);
   }
 }

@@ -32,8 +32,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string& k_bin = k_quatview;
-const std::string& k_model = k_bundled_model;
+const std::string& kBin = kQuatview;
+const std::string& kModel = kBundledModel;
 
 // One output of one command. In `arguments`, OUT is the output's path, MODEL, SCRIPT, PANELS, REF (a
 // picture unlike the model's) and BASE (the model's picture) the inputs' (all shell-quoted when
@@ -48,7 +48,7 @@ struct OutputKind {
   int written_exit = 0;
 };
 
-const OutputKind k_outputs[] = {
+const OutputKind kOutputs[] = {
     {"render --output", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OUT", ".png", false, false},
     {"render --state-out", "render MODEL --size 64x64 --ui --panels PANELS --script SCRIPT -o OTHER --state-out OUT",
      ".json", false, false},
@@ -71,13 +71,13 @@ class HostileOutputs : public ::testing::Test {
   std::string settings_file() const { return config() + "/quatview/imgui.ini"; }
 
   void SetUp() override {
-    fs::copy_file(k_model, file("model.glb"));
+    fs::copy_file(kModel, file("model.glb"));
     write_text(file("events.jsonl"), "{\"t\":0,\"event\":\"frame\"}\n");
     write_text(file("panels.ini"), "[Window][Model]\nCollapsed=0\n");
     fs::create_directories(config() + "/quatview");
     for (const auto& [name, orientation] :
          {std::pair{"base.png", "axis:0,1,0:0"}, std::pair{"ref.png", "axis:0,1,0:90"}})
-      ASSERT_EQ(run_process("exec " + shell_quote(k_bin) + " render " + shell_quote(file("model.glb")) +
+      ASSERT_EQ(run_process("exec " + shell_quote(kBin) + " render " + shell_quote(file("model.glb")) +
                             " --size 64x64 --orientation " + orientation + " -o " + shell_quote(file(name)))
                     .exit_code,
                 0);
@@ -98,7 +98,7 @@ class HostileOutputs : public ::testing::Test {
     for (const auto& [key, value] : values)
       for (std::size_t at = arguments.find(key); at != std::string::npos; at = arguments.find(key, at + value.size()))
         arguments.replace(at, key.size(), value);
-    const std::string run = limit + "exec " + shell_quote(k_bin) + " " + arguments;
+    const std::string run = limit + "exec " + shell_quote(kBin) + " " + arguments;
     const std::string env = "XDG_CONFIG_HOME=" + shell_quote(config()) + " ";
     if (!kind.window) return env + run;
     return env + "exec xvfb-run -a -s '-screen 0 1280x1024x24' sh -c " + shell_quote(run);
@@ -126,12 +126,12 @@ class HostileOutputs : public ::testing::Test {
 TEST_F(HostileOutputs, EveryFileOptionOfEveryCommandHasARow) {
   const std::set<std::string> inputs = {"render --panels", "render --script", "render --reference"};
   std::set<std::string> rows;
-  for (const OutputKind& kind : k_outputs) rows.insert(kind.name);
+  for (const OutputKind& kind : kOutputs) rows.insert(kind.name);
   const std::regex file_option(R"(^\s+(?:-[a-z], )?(--[a-z-]+) ([A-Z][A-Z0-9_]*(?:\.[a-z]+)?)\s)");
   int found = 0;
   for (const std::string command : {"render", "compare", "generate", "info", "rotation", "window"}) {
     const ProcessRun help =
-        run_process("exec " + shell_quote(k_bin) + (command == "window" ? "" : " " + command) + " --help");
+        run_process("exec " + shell_quote(kBin) + (command == "window" ? "" : " " + command) + " --help");
     ASSERT_EQ(help.exit_code, 0) << command;
     std::istringstream lines(help.output);
     for (std::string line; std::getline(lines, line);) {
@@ -141,7 +141,7 @@ TEST_F(HostileOutputs, EveryFileOptionOfEveryCommandHasARow) {
       if (metavar.find("FILE") == std::string::npos && metavar.find('.') == std::string::npos) continue;
       const std::string option = command + " " + match[1].str();
       ++found;
-      EXPECT_TRUE(rows.count(option) || inputs.count(option)) << option << " " << metavar << ": no row in k_outputs";
+      EXPECT_TRUE(rows.count(option) || inputs.count(option)) << option << " " << metavar << ": no row in kOutputs";
     }
   }
   // render: --output --panels --script --state-out --reference --diff --trace; compare --diff;
@@ -150,7 +150,7 @@ TEST_F(HostileOutputs, EveryFileOptionOfEveryCommandHasARow) {
 }
 
 TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
-  for (const OutputKind& kind : k_outputs) {
+  for (const OutputKind& kind : kOutputs) {
     for (const std::string input : {"MODEL", "SCRIPT", "PANELS", "REF", "BASE"}) {
       if (!contains(kind.arguments, input)) continue;
       // The input is a copy of the model (refused before anything is read); for the settings file, the
@@ -158,7 +158,7 @@ TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
       std::string name = "input-" + input;
       std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
       const std::string path = kind.settings ? settings_file() : file(name);
-      fs::copy_file(k_model, path, fs::copy_options::overwrite_existing);
+      fs::copy_file(kModel, path, fs::copy_options::overwrite_existing);
       const auto given = [&](const char* role, const std::string& usual) { return input == role ? path : usual; };
       const std::string line = command(kind, path, given("MODEL", file("model.glb")),
                                        given("SCRIPT", file("events.jsonl")), given("PANELS", file("panels.ini")), "",
@@ -171,7 +171,7 @@ TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
     }
   }
   // The settings file may not be another output either.
-  const OutputKind& window_state = *std::find_if(std::begin(k_outputs), std::end(k_outputs), [](const OutputKind& k) {
+  const OutputKind& window_state = *std::find_if(std::begin(kOutputs), std::end(kOutputs), [](const OutputKind& k) {
     return std::string(k.name) == "window --state-out";
   });
   const ProcessRun r = run_process(command(window_state, settings_file()), 30);
@@ -180,7 +180,7 @@ TEST_F(HostileOutputs, NoOutputMayBeAnInput) {
 }
 
 TEST_F(HostileOutputs, OutputsThatAreNotRegularFilesAreRefusedAndLeft) {
-  for (const OutputKind& kind : k_outputs) {
+  for (const OutputKind& kind : kOutputs) {
     for (const std::string shape : {"fifo", "folder", "device link"}) {
       const std::string path = target(kind, "odd-" + shape);
       fs::remove_all(path);
@@ -213,7 +213,7 @@ TEST_F(HostileOutputs, OutputsThatAreNotRegularFilesAreRefusedAndLeft) {
 }
 
 TEST_F(HostileOutputs, AFailedWriteLeavesTheOldFileAndNoTemporary) {
-  for (const OutputKind& kind : k_outputs) {
+  for (const OutputKind& kind : kOutputs) {
     const std::string path = target(kind, "kept");
     write_text(path, "the old file\n");
     // No file may grow at all (SIGXFSZ, which the shell leaves at its default, is ignored by quatview).
@@ -232,7 +232,7 @@ TEST_F(HostileOutputs, AFailedWriteLeavesTheOldFileAndNoTemporary) {
 }
 
 TEST_F(HostileOutputs, ALongLegalNameIsWritten) {
-  for (const OutputKind& kind : k_outputs) {
+  for (const OutputKind& kind : kOutputs) {
     if (kind.settings) continue;  // its name is fixed
     const std::string name = std::string(250 - std::string(kind.extension).size(), 'n') + kind.extension;
     const ProcessRun r = run_process(command(kind, file(name)), 60);

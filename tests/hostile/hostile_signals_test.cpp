@@ -25,8 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string& k_bin = k_quatview;
-const std::string& k_model = k_bundled_model;
+const std::string& kBin = kQuatview;
+const std::string& kModel = kBundledModel;
 
 std::string q(const std::string& word) { return shell_quote(word); }
 
@@ -41,7 +41,7 @@ TEST_F(HostileSignals, AFileSizeLimitIsExitThreeNotDeathBySigxfsz) {
   std::ofstream(png) << "old";
   // The shell leaves SIGXFSZ at its default, which kills (exit 153) and left the temporary behind.
   const ProcessRun r =
-      run_process("ulimit -f 16; exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " + q(png), 60);
+      run_process("ulimit -f 16; exec " + q(kBin) + " render " + q(kModel) + " --size 512x512 -o " + q(png), 60);
   EXPECT_EQ(r.signal, 0) << r.output;
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_TRUE(contains(r.output, "File too large")) << r.output;
@@ -51,10 +51,10 @@ TEST_F(HostileSignals, AFileSizeLimitIsExitThreeNotDeathBySigxfsz) {
 }
 
 TEST_F(HostileSignals, AClosedStdoutPipeIsExitThreeWithOneLine) {
-  for (const std::string& command : {std::string("rotation convert quat:1,0,0,0"), "info " + q(k_model)}) {
+  for (const std::string& command : {std::string("rotation convert quat:1,0,0,0"), "info " + q(kModel)}) {
     // `| true` has exited when quatview writes: the write meets a closed pipe (SIGPIPE, exit 141, no
     // message, before).
-    const std::string line = "( sleep 0.5; " + q(k_bin) + " " + command + " 2> " + q(file("err")) + "; echo $? > " +
+    const std::string line = "( sleep 0.5; " + q(kBin) + " " + command + " 2> " + q(file("err")) + "; echo $? > " +
                              q(file("code")) + " ) | true";
     const ProcessRun r = run_process(line, 30);
     ASSERT_FALSE(r.timed_out);
@@ -68,10 +68,10 @@ TEST_F(HostileSignals, AClosedStdoutPipeIsExitThreeWithOneLine) {
 TEST_F(HostileSignals, QuitUsr1Usr2AndAlrmMidWriteLeaveNoTemporary) {
   const std::string glb = file("sphere.glb");
   const ProcessRun reference =
-      run_process("exec " + q(k_bin) + " generate sphere --triangles 1000000 -o " + q(file("reference.glb")));
+      run_process("exec " + q(kBin) + " generate sphere --triangles 1000000 -o " + q(file("reference.glb")));
   ASSERT_EQ(reference.exit_code, 0);
   const std::string complete = file_sha256(file("reference.glb"));
-  ASSERT_EQ(run_process("exec " + q(k_bin) + " generate aircraft -o " + q(glb)).exit_code, 0);
+  ASSERT_EQ(run_process("exec " + q(kBin) + " generate aircraft -o " + q(glb)).exit_code, 0);
   const std::string old = file_sha256(glb);
   const char* signals[] = {"QUIT", "USR1", "USR2", "ALRM"};
   // The temporary exists in the last part of the run (the mesh is made first, the write and its fsync
@@ -79,7 +79,7 @@ TEST_F(HostileSignals, QuitUsr1Usr2AndAlrmMidWriteLeaveNoTemporary) {
   for (int i = 0; i < 12; ++i) {
     const char* signal = signals[i % 4];
     const int delay_ms = static_cast<int>(reference.seconds * 1000.0 * (0.5 + 0.045 * i));
-    const std::string line = "ulimit -c 0; " + q(k_bin) + " generate sphere --triangles 1000000 -o " + q(glb) +
+    const std::string line = "ulimit -c 0; " + q(kBin) + " generate sphere --triangles 1000000 -o " + q(glb) +
                              " >/dev/null 2>&1 & pid=$!; sleep " + std::to_string(delay_ms / 1000.0) + "; kill -" +
                              signal + " $pid 2>/dev/null; wait $pid; true";
     run_process("exec sh -c " + shell_quote(line), 60);
@@ -96,7 +96,7 @@ TEST_F(HostileSignals, APngThatFailsLeavesStateJsonAsItWasToo) {
   std::ofstream(state) << "{\"old\":true}\n";
   // 16 KiB: the 512x512 PNG does not fit, STATE.json (a few KiB) does. STATE.json was placed before the
   // PNG was written, so a failed PNG left a new STATE.json beside the old picture.
-  const ProcessRun r = run_process("ulimit -f 16; exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " +
+  const ProcessRun r = run_process("ulimit -f 16; exec " + q(kBin) + " render " + q(kModel) + " --size 512x512 -o " +
                                        q(png) + " --state-out " + q(state),
                                    60);
   EXPECT_EQ(r.exit_code, 3) << r.output;
@@ -105,7 +105,7 @@ TEST_F(HostileSignals, APngThatFailsLeavesStateJsonAsItWasToo) {
   EXPECT_EQ(names_in(folder_.path()), (std::set<std::string>{"out.png", "state.json"}));
   // Unlimited, both are placed.
   const ProcessRun ok = run_process(
-      "exec " + q(k_bin) + " render " + q(k_model) + " --size 512x512 -o " + q(png) + " --state-out " + q(state), 60);
+      "exec " + q(kBin) + " render " + q(kModel) + " --size 512x512 -o " + q(png) + " --state-out " + q(state), 60);
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(contains(read_all(state), "\"orientation\""));
   EXPECT_NE(read_all(png), "old picture");
@@ -129,7 +129,7 @@ TEST_F(HostileSignals, APanelsFileSwappedForAFifoNeverHangsTheRender) {
   });
   int hung = 0, read = 0, refused = 0;
   for (int run = 0; run < 24; ++run) {
-    const ProcessRun r = run_process("exec " + q(k_bin) + " render " + q(k_model) + " --size 32x32 --ui --panels " +
+    const ProcessRun r = run_process("exec " + q(kBin) + " render " + q(kModel) + " --size 32x32 --ui --panels " +
                                          q(file("panels.ini")) + " -o " + q(file("out.png")),
                                      10);
     if (r.timed_out) ++hung;

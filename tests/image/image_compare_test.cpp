@@ -8,9 +8,9 @@
 namespace qv {
 namespace {
 
-constexpr int size_px = 256;  // 65536 pixels: 0.1 % is 65.5 pixels
-const Rgba8 background{40, 60, 80, 255};
-const Rgba8 object{200, 180, 160, 255};
+constexpr int kSizePx = 256;  // 65536 pixels: 0.1 % is 65.5 pixels
+const Rgba8 kBackground{40, 60, 80, 255};
+const Rgba8 kObject{200, 180, 160, 255};
 
 Image with_rect(Image image, int x0, int y0, int w, int h, Rgba8 color) {
   for (int y = y0; y < y0 + h; ++y)
@@ -18,9 +18,9 @@ Image with_rect(Image image, int x0, int y0, int w, int h, Rgba8 color) {
   return image;
 }
 
-// Left part background, columns x >= edge_x object colour.
+// Left part kBackground, columns x >= edge_x kObject colour.
 Image vertical_edge(int edge_x) {
-  return with_rect(make_image(size_px, size_px, background), edge_x, 0, size_px - edge_x, size_px, object);
+  return with_rect(make_image(kSizePx, kSizePx, kBackground), edge_x, 0, kSizePx - edge_x, kSizePx, kObject);
 }
 
 Image offset_all(Image image, int levels) {
@@ -46,7 +46,7 @@ TEST(ImageCompare, IdenticalImagesPassWithZeroDifference) {
 }
 
 TEST(ImageCompare, EdgeShiftedByOnePixelPasses) {
-  // actual column 128 is background where the golden has object, but the golden's column 127 matches
+  // actual column 128 is kBackground where the golden has kObject, but the golden's column 127 matches
   for (int shift : {-1, 1}) {
     const CompareResult result = compare_images(vertical_edge(128 + shift), vertical_edge(128));
     EXPECT_TRUE(result.pass) << result.summary;
@@ -56,49 +56,49 @@ TEST(ImageCompare, EdgeShiftedByOnePixelPasses) {
 }
 
 TEST(ImageCompare, DiagonalEdgeShiftedByOnePixelPasses) {
-  Image golden = make_image(size_px, size_px, background), actual = golden;
-  for (int y = 0; y < size_px; ++y)
-    for (int x = 0; x < size_px; ++x) {
-      if (x > y) golden.set_pixel(x, y, object);
-      if (x > y + 1) actual.set_pixel(x, y, object);
+  Image golden = make_image(kSizePx, kSizePx, kBackground), actual = golden;
+  for (int y = 0; y < kSizePx; ++y)
+    for (int x = 0; x < kSizePx; ++x) {
+      if (x > y) golden.set_pixel(x, y, kObject);
+      if (x > y + 1) actual.set_pixel(x, y, kObject);
     }
   const CompareResult result = compare_images(actual, golden);
   EXPECT_TRUE(result.pass) << result.summary;
 }
 
 TEST(ImageCompare, EdgeShiftedByThreePixelsFails) {
-  // actual columns 128..130 are background; golden neighbourhoods of 129 and 130 hold only object colour,
+  // actual columns 128..130 are kBackground; golden neighbourhoods of 129 and 130 hold only kObject colour,
   // so 2 columns x 256 rows = 512 pixels fail (0.78 %)
   const CompareResult result = compare_images(vertical_edge(131), vertical_edge(128));
   EXPECT_FALSE(result.pass);
-  EXPECT_EQ(result.failing_pixels, 2 * size_px);
+  EXPECT_EQ(result.failing_pixels, 2 * kSizePx);
 }
 
 TEST(ImageCompare, IsolatedPixelOffByNineFailsButImagePasses) {
-  const Image golden = make_image(size_px, size_px, background);
+  const Image golden = make_image(kSizePx, kSizePx, kBackground);
   Image actual = golden;
-  actual.set_pixel(50, 70, {background.r, std::uint8_t(background.g + 9), background.b, 255});
+  actual.set_pixel(50, 70, {kBackground.r, std::uint8_t(kBackground.g + 9), kBackground.b, 255});
   const CompareResult result = compare_images(actual, golden);
   EXPECT_EQ(result.failing_pixels, 1);  // 9 > 8 and every golden neighbour has the same colour
   EXPECT_DOUBLE_EQ(result.max_diff, 9.0);
-  EXPECT_DOUBLE_EQ(result.mean_diff, 9.0 / (size_px * size_px));
+  EXPECT_DOUBLE_EQ(result.mean_diff, 9.0 / (kSizePx * kSizePx));
   EXPECT_TRUE(result.pass) << result.summary;
   EXPECT_EQ(result.diff.pixel(50, 70), (Rgba8{255, 0, 0, 255}));
 }
 
 TEST(ImageCompare, PixelOffByEightIsWithinTolerance) {
-  const Image golden = make_image(size_px, size_px, background);
+  const Image golden = make_image(kSizePx, kSizePx, kBackground);
   const Image actual =
-      with_rect(golden, 10, 10, 1, 1, {background.r, background.g, std::uint8_t(background.b - 8), 255});
+      with_rect(golden, 10, 10, 1, 1, {kBackground.r, kBackground.g, std::uint8_t(kBackground.b - 8), 255});
   EXPECT_EQ(compare_images(actual, golden).failing_pixels, 0);
 }
 
 TEST(ImageCompare, WrongFortyPixelSquareFails) {
-  const Image golden = make_image(size_px, size_px, background);
-  const Image actual = with_rect(golden, 100, 100, 40, 40, object);
+  const Image golden = make_image(kSizePx, kSizePx, kBackground);
+  const Image actual = with_rect(golden, 100, 100, 40, 40, kObject);
   const CompareResult result = compare_images(actual, golden);
   EXPECT_FALSE(result.pass);
-  EXPECT_EQ(result.failing_pixels, 40 * 40);        // no golden neighbour has the object colour
+  EXPECT_EQ(result.failing_pixels, 40 * 40);        // no golden neighbour has the kObject colour
   EXPECT_DOUBLE_EQ(result.max_diff, 200.0 - 40.0);  // largest channel difference: red
   EXPECT_GT(result.max_diff, 64.0);
   EXPECT_NE(result.summary.find("max diff 160/255 (limit 64, EXCEEDED)"), std::string::npos) << result.summary;
@@ -111,11 +111,11 @@ TEST(ImageCompare, WrongFortyPixelSquareFails) {
 
 TEST(ImageCompare, SmallMissingPatchFailsOnMaximumAlone) {
   // 5x5 = 25 pixels = 0.038 % failing, mean 25 * 160 / 65536 = 0.06: only the maximum catches it
-  const Image golden = with_rect(make_image(size_px, size_px, background), 60, 60, 5, 5, object);
-  const Image actual = make_image(size_px, size_px, background);
+  const Image golden = with_rect(make_image(kSizePx, kSizePx, kBackground), 60, 60, 5, 5, kObject);
+  const Image actual = make_image(kSizePx, kSizePx, kBackground);
   const CompareResult result = compare_images(actual, golden);
   EXPECT_FALSE(result.pass);
-  EXPECT_EQ(result.failing_pixels, 9);  // only the 3x3 core: the ring's golden neighbourhoods hold background
+  EXPECT_EQ(result.failing_pixels, 9);  // only the 3x3 core: the ring's golden neighbourhoods hold kBackground
   EXPECT_LE(result.failing_fraction, 0.001);
   EXPECT_LE(result.mean_diff, 1.0);
   EXPECT_DOUBLE_EQ(result.max_diff, 160.0);
@@ -124,10 +124,10 @@ TEST(ImageCompare, SmallMissingPatchFailsOnMaximumAlone) {
 TEST(ImageCompare, ScatteredSmallErrorsFailOnFractionAlone) {
   // one pixel off by 20 every 16 px in both directions: 16 * 16 = 256 pixels = 0.39 %,
   // mean 256 * 20 / 65536 = 0.078, max 20 <= 64
-  Image golden = make_image(size_px, size_px, background), actual = golden;
-  for (int y = 0; y < size_px; y += 16)
-    for (int x = 0; x < size_px; x += 16)
-      actual.set_pixel(x, y, {std::uint8_t(background.r + 20), background.g, background.b, 255});
+  Image golden = make_image(kSizePx, kSizePx, kBackground), actual = golden;
+  for (int y = 0; y < kSizePx; y += 16)
+    for (int x = 0; x < kSizePx; x += 16)
+      actual.set_pixel(x, y, {std::uint8_t(kBackground.r + 20), kBackground.g, kBackground.b, 255});
   const CompareResult result = compare_images(actual, golden);
   EXPECT_FALSE(result.pass);
   EXPECT_EQ(result.failing_pixels, 256);
@@ -154,8 +154,9 @@ TEST(ImageCompare, UniformOffsetOfOnePasses) {
 }
 
 TEST(ImageCompare, AlphaCounts) {
-  const Image golden = make_image(8, 8, background);
-  const CompareResult result = compare_images(make_image(8, 8, {background.r, background.g, background.b, 0}), golden);
+  const Image golden = make_image(8, 8, kBackground);
+  const CompareResult result =
+      compare_images(make_image(8, 8, {kBackground.r, kBackground.g, kBackground.b, 0}), golden);
   EXPECT_FALSE(result.pass);
   EXPECT_EQ(result.failing_pixels, 64);
 }
@@ -177,9 +178,9 @@ TEST(ImageCompare, InvalidImagesFailWithMessage) {
 }
 
 TEST(ImageCompare, ToleranceFieldsAreHonoured) {
-  const Image golden = make_image(size_px, size_px, background);
+  const Image golden = make_image(kSizePx, kSizePx, kBackground);
   Image actual = golden;
-  actual.set_pixel(3, 3, {background.r, std::uint8_t(background.g + 9), background.b, 255});
+  actual.set_pixel(3, 3, {kBackground.r, std::uint8_t(kBackground.g + 9), kBackground.b, 255});
   CompareTolerance loose;
   loose.pixel_tolerance = 9;
   EXPECT_EQ(compare_images(actual, golden, loose).failing_pixels, 0);

@@ -56,7 +56,7 @@ TEST(PngIo, OnePixelRoundTrip) {
 
 // A 2x2 RGBA PNG built by hand with Python's zlib and CRC (not by stb): top row red, half-transparent
 // green; bottom row blue, white.
-const std::vector<unsigned char> independent_png = {
+const std::vector<unsigned char> kIndependentPng = {
     0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52,
     0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0x02, 0x08, 0x06, 0x00, 0x00, 0x00, 0x72, 0xb6, 0x0d,
     0x24, 0x00, 0x00, 0x00, 0x14, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0xf8, 0xcf, 0xc0, 0xf0,
@@ -65,7 +65,7 @@ const std::vector<unsigned char> independent_png = {
 
 TEST(PngIo, DecodesIndependentlyEncodedPngTopRowFirst) {
   TempFolder folder;
-  write_bytes(folder.file("hand.png"), independent_png);
+  write_bytes(folder.file("hand.png"), kIndependentPng);
   const Expected<Image> image = read_png(folder.file("hand.png"));
   ASSERT_TRUE(image.has_value()) << image.error().message;
   ASSERT_EQ(image->width, 2);
@@ -144,7 +144,7 @@ TEST(PngIo, CorruptedBytesNeverCrashOrGiveInvalidImage) {
 
 TEST(PngIo, HugeDeclaredSizeIsRejectedBeforeDecoding) {
   TempFolder folder;
-  std::vector<unsigned char> bytes = independent_png;
+  std::vector<unsigned char> bytes = kIndependentPng;
   // IHDR width (bytes 16..19, was 2) becomes 0x00100002 = 1048578 px; the CRC no longer matches, which stb ignores,
   // so the size check must be what rejects it
   bytes[17] = 0x10;

@@ -14,10 +14,10 @@
 namespace qv {
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
-constexpr double k_deg = 180.0 / k_pi;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;
 // The lab's 800x800 window with ball radius 0.8: R = 0.8 * 400 = 320 px.
-constexpr double k_ball_px = 320.0;
+constexpr double kBallPx = 320.0;
 
 LabResult lab(NamedPath path, float size, float radius = 0.8f) {
   const Expected<PointerPath> p = make_named_path(path, size, radius);
@@ -32,9 +32,7 @@ const LabMeasures& variant(const LabResult& r, const std::string& name) {
   return r.variants.front();
 }
 
-double end_angle_deg(const LabMeasures& m) {
-  return 2.0 * std::acos(std::min(1.0, std::fabs(double(m.end.w)))) * k_deg;
-}
+double end_angle_deg(const LabMeasures& m) { return 2.0 * std::acos(std::min(1.0, std::fabs(double(m.end.w)))) * kDeg; }
 
 // Bell's sheet at distance d (ball radii): the sphere inside d <= 1/sqrt(2), z = 1 / (2d) beyond.
 double bell_height(double d) { return d <= 1.0 / std::sqrt(2.0) ? std::sqrt(1.0 - d * d) : 1.0 / (2.0 * d); }
@@ -57,7 +55,7 @@ TEST(TrackballLab, CentreToRimIsAQuarterTurnOnTheSphereAndAHalfTurnDoubled) {
   EXPECT_NEAR(end_angle_deg(variant(r, "arcball absolute")), 180.0, 1e-2);
   EXPECT_NEAR(end_angle_deg(variant(r, "sphere doubled absolute")), 180.0, 1e-2);
   // Bell's sheet at the rim: atan2(1, 1/2) = 63.43 degrees.
-  EXPECT_NEAR(end_angle_deg(variant(r, "bell single absolute")), std::atan2(1.0, bell_height(1.0)) * k_deg, 1e-3);
+  EXPECT_NEAR(end_angle_deg(variant(r, "bell single absolute")), std::atan2(1.0, bell_height(1.0)) * kDeg, 1e-3);
   // The turntable: one radius is a quarter turn too.
   EXPECT_NEAR(end_angle_deg(variant(r, "turntable")), 90.0, 1e-3);
 }
@@ -73,7 +71,7 @@ TEST(TrackballLab, FollowIsZeroForTheSphereAndTheArcAngleWhenDoubled) {
 
 TEST(TrackballLab, AbsoluteClosedLoopsReturnAndIncrementalSingleCirclesLeaveTheCap) {
   const LabResult r = lab(NamedPath::circle, 0.2f);  // rho / r = 0.25
-  const double cap = 2.0 * k_pi * (1.0 - std::sqrt(1.0 - 0.25 * 0.25)) * k_deg;
+  const double cap = 2.0 * kPi * (1.0 - std::sqrt(1.0 - 0.25 * 0.25)) * kDeg;
   ASSERT_NEAR(cap, 11.43, 0.005);
   for (const LabMeasures& m : r.variants) {
     ASSERT_TRUE(m.closed_loop_deg.has_value()) << m.variant.name;
@@ -87,7 +85,7 @@ TEST(TrackballLab, AbsoluteClosedLoopsReturnAndIncrementalSingleCirclesLeaveTheC
     EXPECT_NEAR(*m.closed_loop_deg, cap, 0.05) << name;
     // The loop's rotation fixes the start point p0 = (0.25, 0, sqrt(1 - 0.25^2)), so its axis is p0; the
     // twist about the view axis of a turn by cap about p0 is 2 atan(tan(cap / 2) cos(angle(p0, z))).
-    const double twist = 2.0 * std::atan(std::tan(cap / k_deg / 2.0) * std::sqrt(1.0 - 0.25 * 0.25)) * k_deg;
+    const double twist = 2.0 * std::atan(std::tan(cap / kDeg / 2.0) * std::sqrt(1.0 - 0.25 * 0.25)) * kDeg;
     EXPECT_NEAR(std::fabs(*m.roll_deg), twist, 0.05) << name;
   }
   // Shoemake's doubled rule composes exactly: incremental loops close too.
@@ -109,26 +107,26 @@ TEST(TrackballLab, OpenPathsHaveNoClosedLoopOrRoll) {
 // inside, asin(1) - asin(319/320); outside the rim the point stays on it.
 TEST(TrackballLab, RimJumpsAreTheLastStepOntoTheSilhouette) {
   const LabResult r = lab(NamedPath::rim_crossing, 0.2f);
-  const double sphere = (k_pi / 2 - std::asin((k_ball_px - 1) / k_ball_px)) * k_deg;
+  const double sphere = (kPi / 2 - std::asin((kBallPx - 1) / kBallPx)) * kDeg;
   ASSERT_NEAR(sphere, 4.53, 0.005);
   EXPECT_NEAR(variant(r, "sphere single absolute").rim_jump_deg, sphere, 1e-2);
   EXPECT_NEAR(variant(r, "sphere single incremental").rim_jump_deg, sphere, 1e-2);
   EXPECT_NEAR(variant(r, "arcball absolute").rim_jump_deg, 2 * sphere, 2e-2);
   double bell = 0.0;
-  for (int d = 0; d < int(k_ball_px * 1.25); ++d) {
-    const double a0 = std::atan2(d / k_ball_px, bell_height(d / k_ball_px));
-    const double a1 = std::atan2((d + 1) / k_ball_px, bell_height((d + 1) / k_ball_px));
-    bell = std::max(bell, (a1 - a0) * k_deg);
+  for (int d = 0; d < int(kBallPx * 1.25); ++d) {
+    const double a0 = std::atan2(d / kBallPx, bell_height(d / kBallPx));
+    const double a1 = std::atan2((d + 1) / kBallPx, bell_height((d + 1) / kBallPx));
+    bell = std::max(bell, (a1 - a0) * kDeg);
   }
   EXPECT_NEAR(variant(r, "bell single absolute").rim_jump_deg, bell, 1e-2);
   EXPECT_LT(bell, sphere / 10.0);  // continuous: no jump at the silhouette
-  EXPECT_NEAR(variant(r, "turntable").rim_jump_deg, 90.0 / k_ball_px, 1e-3);
+  EXPECT_NEAR(variant(r, "turntable").rim_jump_deg, 90.0 / kBallPx, 1e-3);
 }
 
 TEST(TrackballLab, AnglePerPixelAtTheCentreAndTheTurntablesHomogeneity) {
   const glm::vec2 window(800, 800), centre(400, 400);
   const std::vector<LabVariant> v = lab_variants(0.8f);
-  const double sphere = std::asin(1.0 / k_ball_px) * k_deg;  // a 1-pixel drag from the centre
+  const double sphere = std::asin(1.0 / kBallPx) * kDeg;  // a 1-pixel drag from the centre
   EXPECT_NEAR(angle_per_pixel_deg(v[0].settings, window, centre), sphere, 1e-4);
   EXPECT_NEAR(angle_per_pixel_deg(v[8].settings, window, centre), 2 * sphere, 2e-4);  // arcball absolute
   const LabResult r = lab(NamedPath::line, 0.3f);

@@ -11,9 +11,9 @@
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
-constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
-double deg(double d) { return d * k_pi / 180.0; }
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+double deg(double d) { return d * kPi / 180.0; }
 
 void expect_near(const glm::dvec3& a, const glm::dvec3& b, double tolerance = 1e-12) {
   EXPECT_NEAR(a.x, b.x, tolerance);
@@ -28,7 +28,7 @@ void expect_unit(const qv::Rotation& r) {
 }
 
 TEST(RotationApi, QuarterTurnAboutZTakesXToY) {
-  const qv::Rotation r = qv::Rotation::from_axis_angle({0, 0, 5}, k_pi / 2);  // any axis length
+  const qv::Rotation r = qv::Rotation::from_axis_angle({0, 0, 5}, kPi / 2);  // any axis length
   expect_near(r.apply({1, 0, 0}), {0, 1, 0});
   const std::array<double, 4> wxyz = r.wxyz();  // scalar first: (cos 45, 0, 0, sin 45)
   EXPECT_NEAR(wxyz[0], std::sqrt(0.5), 1e-15);
@@ -39,8 +39,8 @@ TEST(RotationApi, QuarterTurnAboutZTakesXToY) {
 }
 
 TEST(RotationApi, ProductAppliesTheRightFactorFirst) {
-  const qv::Rotation x90 = qv::Rotation::from_axis_angle({1, 0, 0}, k_pi / 2);
-  const qv::Rotation z90 = qv::Rotation::from_axis_angle({0, 0, 1}, k_pi / 2);
+  const qv::Rotation x90 = qv::Rotation::from_axis_angle({1, 0, 0}, kPi / 2);
+  const qv::Rotation z90 = qv::Rotation::from_axis_angle({0, 0, 1}, kPi / 2);
   // z90 * x90: x first (y -> z), then z (z stays); x90 * z90: z first (y -> -x), then x (-x stays).
   expect_near((z90 * x90).apply({0, 1, 0}), {0, 0, 1});
   expect_near((x90 * z90).apply({0, 1, 0}), {-1, 0, 0});
@@ -51,8 +51,8 @@ TEST(RotationApi, EveryRepresentationOfOneRotation) {
   const qv::Rotation r = qv::Rotation::from_axis_angle({0, 0, 1}, deg(90));
   const qv::Rotation::AxisAngle a = r.axis_angle();
   expect_near(a.axis, {0, 0, 1});
-  EXPECT_NEAR(a.angle_rad, k_pi / 2, 1e-15);
-  expect_near(r.rotation_vector(), {0, 0, k_pi / 2});
+  EXPECT_NEAR(a.angle_rad, kPi / 2, 1e-15);
+  expect_near(r.rotation_vector(), {0, 0, kPi / 2});
   const glm::dmat3 m = r.matrix();  // columns are the images of x, y, z
   expect_near(m[0], {0, 1, 0});
   expect_near(m[1], {-1, 0, 0});
@@ -60,7 +60,7 @@ TEST(RotationApi, EveryRepresentationOfOneRotation) {
   const qv::Result<qv::Rotation> back = qv::Rotation::from_matrix(m);
   ASSERT_TRUE(back) << back.error();
   EXPECT_LT(back->angle_to(r), 1e-15);
-  EXPECT_LT(qv::Rotation::from_rotation_vector({0, 0, k_pi / 2}).angle_to(r), 1e-15);
+  EXPECT_LT(qv::Rotation::from_rotation_vector({0, 0, kPi / 2}).angle_to(r), 1e-15);
 }
 
 TEST(RotationApi, EulerLettersNameTheAxesInTheOrderApplied) {
@@ -129,17 +129,17 @@ TEST(RotationApi, SpecRoundTripsExactly) {
 }
 
 TEST(RotationApi, NeverNaN) {
-  expect_unit(qv::Rotation::from_quat(glm::dquat(k_nan, 0, 0, 0)));
+  expect_unit(qv::Rotation::from_quat(glm::dquat(kNan, 0, 0, 0)));
   expect_unit(qv::Rotation::from_quat(glm::dquat(0, 0, 0, 0)));
   expect_unit(qv::Rotation::from_axis_angle({0, 0, 0}, 1.0));
-  expect_unit(qv::Rotation::from_axis_angle({1, 0, 0}, k_nan));
-  expect_unit(qv::Rotation::from_rotation_vector({k_nan, 0, 0}));
-  expect_unit(*qv::Rotation::from_euler("XYZ", {k_nan, 1, 2}));
+  expect_unit(qv::Rotation::from_axis_angle({1, 0, 0}, kNan));
+  expect_unit(qv::Rotation::from_rotation_vector({kNan, 0, 0}));
+  expect_unit(*qv::Rotation::from_euler("XYZ", {kNan, 1, 2}));
   const qv::Rotation a, b = qv::Rotation::from_axis_angle({0, 1, 0}, 2.0);
-  expect_unit(qv::slerp(a, b, k_nan));
-  expect_unit(qv::nlerp(a, b, k_nan));
-  EXPECT_EQ(qv::Rotation::from_quat(glm::dquat(k_nan, 0, 0, 0)).angle_to(qv::Rotation()), 0.0);
-  EXPECT_EQ(qv::rotation_about_line({k_nan, 0, 0}, {0, 0, 1}, 1.0), glm::dmat4(1.0));
+  expect_unit(qv::slerp(a, b, kNan));
+  expect_unit(qv::nlerp(a, b, kNan));
+  EXPECT_EQ(qv::Rotation::from_quat(glm::dquat(kNan, 0, 0, 0)).angle_to(qv::Rotation()), 0.0);
+  EXPECT_EQ(qv::rotation_about_line({kNan, 0, 0}, {0, 0, 1}, 1.0), glm::dmat4(1.0));
   EXPECT_EQ(qv::rotation_about_line({1, 0, 0}, {0, 0, 0}, 1.0), glm::dmat4(1.0));
 }
 

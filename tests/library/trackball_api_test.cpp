@@ -11,14 +11,14 @@
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
-constexpr float k_nan = std::numeric_limits<float>::quiet_NaN();
-const glm::vec2 k_window(800.0f, 600.0f);  // the default ball: radius 0.8 * 300 = 240, centred
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+const glm::vec2 kWindow(800.0f, 600.0f);  // the default ball: radius 0.8 * 300 = 240, centred
 
 qv::VirtualTrackball make(qv::VirtualTrackball::Settings settings = {}) {
   qv::VirtualTrackball trackball;
   EXPECT_TRUE(trackball.set_settings(settings));
-  trackball.set_viewport(k_window);
+  trackball.set_viewport(kWindow);
   return trackball;
 }
 
@@ -47,12 +47,12 @@ TEST(TrackballApi, ShoemakesCentreToRimAngles) {
   arcball.surface = qv::VirtualTrackball::Surface::arcball;
   qv::VirtualTrackball doubled = make(arcball);
   drag(doubled, {400, 300}, {400 + 240, 300});
-  EXPECT_NEAR(angle_of(doubled.orientation()), k_pi, 1e-3);
+  EXPECT_NEAR(angle_of(doubled.orientation()), kPi, 1e-3);
   qv::VirtualTrackball::Settings sphere;
   sphere.surface = qv::VirtualTrackball::Surface::sphere;
   qv::VirtualTrackball single = make(sphere);
   drag(single, {400, 300}, {400 + 240, 300});
-  EXPECT_NEAR(angle_of(single.orientation()), k_pi / 2, 1e-3);
+  EXPECT_NEAR(angle_of(single.orientation()), kPi / 2, 1e-3);
   EXPECT_EQ(single.ball().radius_px, glm::vec2(240.0f));
   EXPECT_EQ(single.ball().center_px, glm::vec2(400.0f, 300.0f));
 }
@@ -70,7 +70,7 @@ TEST(TrackballApi, TheBallCentreFollowsAPointUntilTheWindowCentreIsAskedBack) {
 TEST(TrackballApi, TheCameraRotationTurnsTheDragAxisIntoTheWorld) {
   // A sideways drag turns about the camera's y; with the camera turned 90 degrees about x that is world z.
   qv::VirtualTrackball trackball = make();
-  trackball.set_camera_rotation(glm::angleAxis(float(k_pi / 2), glm::vec3(1, 0, 0)));
+  trackball.set_camera_rotation(glm::angleAxis(float(kPi / 2), glm::vec3(1, 0, 0)));
   drag(trackball, {400, 300}, {460, 300});
   EXPECT_NEAR(std::abs(trackball.rotation().axis_angle().axis.z), 1.0, 1e-6);
 }
@@ -148,7 +148,7 @@ TEST(TrackballApi, CopiesAreIndependentAMovedFromOneStillWorks) {
   EXPECT_NE(a.orientation(), b.orientation());
   qv::VirtualTrackball c = std::move(a);
   EXPECT_NE(c.orientation(), glm::quat(1, 0, 0, 0));
-  a.set_viewport(k_window);  // a moved-from trackball is a default one
+  a.set_viewport(kWindow);  // a moved-from trackball is a default one
   drag(a, {400, 300}, {450, 300});
   EXPECT_GT(angle_of(a.orientation()), 0.1);
 }
@@ -162,7 +162,7 @@ TEST(TrackballApi, BadSettingsAreRefusedAndKeepTheOldOnes) {
   EXPECT_NE(status.error().find("gain"), std::string::npos) << status.error();
   EXPECT_EQ(trackball.settings().gain, 1.0f);
   bad.gain = 1.0f;
-  bad.radius_fraction = k_nan;
+  bad.radius_fraction = kNan;
   EXPECT_FALSE(trackball.set_settings(bad));
 }
 
@@ -170,12 +170,12 @@ TEST(TrackballApi, NoInputMakesANaN) {
   qv::VirtualTrackball trackball;
   EXPECT_FALSE(trackball.press({400, 300}, 0.0));  // no viewport yet: ignored
   EXPECT_FALSE(trackball.dragging());
-  trackball.set_viewport(k_window);
-  trackball.press({k_nan, 300}, 0.0);
-  trackball.move({400, k_nan}, 0.01);
+  trackball.set_viewport(kWindow);
+  trackball.press({kNan, 300}, 0.0);
+  trackball.move({400, kNan}, 0.01);
   trackball.move({1e30f, -1e30f}, 0.02);
-  trackball.release({k_nan, k_nan}, 0.03);
-  trackball.update(k_nan);
+  trackball.release({kNan, kNan}, 0.03);
+  trackball.update(kNan);
   trackball.update(10.0);
   trackball.set_orientation(glm::quat(2, 0, 0, 0));  // renormalised
   const glm::quat q = trackball.orientation();

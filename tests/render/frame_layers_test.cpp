@@ -217,7 +217,7 @@ TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsamp
     ASSERT_TRUE(viewer_.frame_quality().interactive);
     ASSERT_LT(viewer_.frame_quality().samples, 4);
   }
-  t += Viewer::still_delay_s + 0.05;  // held still mid-drag (a release now would fling it into a spin)
+  t += Viewer::kStillDelayS + 0.05;  // held still mid-drag (a release now would fling it into a spin)
   ASSERT_TRUE(viewer_.still_frame_due(t));
   viewer_.advance(t);  // the window advances once to decide whether to draw, then again in the frame
   frame(t, false);

@@ -22,12 +22,12 @@ namespace qv {
 namespace {
 
 template <typename T>
-constexpr bool move_only = !std::is_copy_constructible_v<T> && !std::is_copy_assignable_v<T> &&
+constexpr bool kMoveOnly = !std::is_copy_constructible_v<T> && !std::is_copy_assignable_v<T> &&
                            std::is_nothrow_move_constructible_v<T> && std::is_nothrow_move_assignable_v<T>;
 
-static_assert(move_only<GlBuffer> && move_only<GlVertexArray> && move_only<GlTexture>);
-static_assert(move_only<GlShader> && move_only<GlProgram> && move_only<ShaderProgram>);
-static_assert(move_only<GpuMesh> && move_only<LineRenderer> && move_only<MeshRenderer>);
+static_assert(kMoveOnly<GlBuffer> && kMoveOnly<GlVertexArray> && kMoveOnly<GlTexture>);
+static_assert(kMoveOnly<GlShader> && kMoveOnly<GlProgram> && kMoveOnly<ShaderProgram>);
+static_assert(kMoveOnly<GpuMesh> && kMoveOnly<LineRenderer> && kMoveOnly<MeshRenderer>);
 static_assert(!std::is_copy_constructible_v<Viewer> && !std::is_copy_assignable_v<Viewer>);
 // Dear ImGui's context is one per process: the layer is neither copied nor moved.
 static_assert(!std::is_copy_constructible_v<ImGuiLayer> && !std::is_copy_assignable_v<ImGuiLayer>);

@@ -13,7 +13,7 @@
 namespace qv {
 namespace {
 
-const char* k_example =
+const char* kExample =
     "{\"t\":0,\"event\":\"size\",\"width\":800,\"height\":600}\n"
     "{\"t\":0,\"event\":\"set\",\"variant\":\"incremental\",\"surface\":\"bell\",\"angle\":\"single\",\"gain\":1,"
     "\"spin\":true,\"half_life_s\":0.5,\"snap_deg\":10,\"frame\":\"world\"}\n"
@@ -41,7 +41,7 @@ using Kind = ScriptEvent::Kind;
 using Type = InputEvent::Type;
 
 TEST(EventScript, TheDocumentedExampleParses) {
-  const Expected<EventScript> r = parse_event_script(k_example);
+  const Expected<EventScript> r = parse_event_script(kExample);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   const auto& ev = r->events;
   ASSERT_EQ(ev.size(), 14u);

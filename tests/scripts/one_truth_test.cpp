@@ -10,13 +10,13 @@
 #include <gtest/gtest.h>
 
 #include "json/json_parse.h"
+#include "lessons/euler_demo.h"
+#include "lessons/gimbal_presets.h"
 #include "math/quaternion.h"
 #include "math/rotation_spec.h"
 #include "scripts/event_script.h"
 #include "scripts/script_replay.h"
 #include "scripts/state_json.h"
-#include "ui/euler_demo.h"
-#include "ui/gimbal_presets.h"
 #include "viewer/viewer.h"
 
 namespace qv {

@@ -26,7 +26,7 @@ EventScript parse(const std::string& text) {
   return r.has_value() ? *r : EventScript{};
 }
 
-const char* k_flick =
+const char* kFlick =
     "{\"t\":0,\"event\":\"size\",\"width\":800,\"height\":600}\n"
     "{\"t\":0,\"event\":\"set\",\"variant\":\"incremental\",\"surface\":\"bell\",\"half_life_s\":0}\n"
     "{\"t\":0,\"event\":\"press\",\"x\":400,\"y\":300}\n"
@@ -50,7 +50,7 @@ Replayed replay(const EventScript& script) {
 Replayed replay(const std::string& text) { return replay(parse(text)); }
 
 TEST(ScriptReplay, EqualsCallingTheTrackballDirectly) {
-  const Replayed r = replay(k_flick);
+  const Replayed r = replay(kFlick);
   Trackball direct;
   TrackballSettings s;
   s.mode = DragMode::incremental;
@@ -66,7 +66,7 @@ TEST(ScriptReplay, EqualsCallingTheTrackballDirectly) {
   EXPECT_TRUE(r.trackball().spinning());
   EXPECT_EQ(r.trackball().orientation(), direct.orientation());
   // It kept spinning from the release (t = 0.032) to t = 2 at constant speed (half_life_s 0).
-  std::string until_release(k_flick);
+  std::string until_release(kFlick);
   until_release.resize(until_release.find("{\"t\":2.0"));
   const glm::quat at_release = replay(until_release).trackball().orientation();
   const glm::dquat d = glm::dquat(r.trackball().orientation()) * glm::conjugate(glm::dquat(at_release));
@@ -77,7 +77,7 @@ TEST(ScriptReplay, EqualsCallingTheTrackballDirectly) {
 }
 
 TEST(ScriptReplay, FormattingAndParsingAgainGivesTheSameState) {
-  const EventScript original = parse(k_flick);
+  const EventScript original = parse(kFlick);
   const EventScript again = parse(format_event_script(original));
   EXPECT_EQ(replay(original).trackball().orientation(), replay(again).trackball().orientation());
 }
@@ -207,7 +207,7 @@ const JsonValue& member(const JsonValue& v, const char* key) {
 }
 
 TEST(TrackballStateJson, ReportsTheReplayedState) {
-  const Replayed r = replay(k_flick);
+  const Replayed r = replay(kFlick);
   const std::string text = trackball_state_json(r.trackball(), r.end_time_s);
   const Expected<JsonValue> json = parse_json(text);
   ASSERT_TRUE(json.has_value()) << json.error().message << "\n" << text;

@@ -15,7 +15,7 @@
 namespace qv {
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 
 TraceSample sample(int line, double t, const char* event, glm::quat q, bool spinning = false) {
   TraceSample s;
@@ -28,7 +28,7 @@ TraceSample sample(int line, double t, const char* event, glm::quat q, bool spin
   return s;
 }
 
-glm::quat about_z_deg(double deg) { return glm::angleAxis(static_cast<float>(deg * k_pi / 180.0), glm::vec3(0, 0, 1)); }
+glm::quat about_z_deg(double deg) { return glm::angleAxis(static_cast<float>(deg * kPi / 180.0), glm::vec3(0, 0, 1)); }
 
 Expected<std::vector<TraceSample>> read_text(const TempFolder& folder, const std::string& text) {
   const std::string path = folder.file("trace.jsonl");
@@ -146,7 +146,7 @@ TEST(ScriptReplayPauses, PausesAtEveryMultipleUpToTheEndIncludingRoundedOnes) {
   observer.at_pause = [&](int k, double t, Viewer& v) {
     EXPECT_EQ(k, static_cast<int>(times.size()));
     times.push_back(t);
-    angles_deg.push_back(angle_between(v.trackball().orientation(), glm::quat(1, 0, 0, 0)) * 180.0 / k_pi);
+    angles_deg.push_back(angle_between(v.trackball().orientation(), glm::quat(1, 0, 0, 0)) * 180.0 / kPi);
     return true;
   };
   replay_event_script(*script, viewer, {0, 0}, observer);

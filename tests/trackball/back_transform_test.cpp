@@ -15,7 +15,7 @@ namespace {
 
 using test::rotation_angle;
 
-constexpr float k_half_pi = 1.57079632679f;
+constexpr float kHalfPi = 1.57079632679f;
 
 glm::quat drag_right(TrackballSettings s, const glm::quat& start, glm::quat* reference = nullptr) {
   Trackball tb(s);
@@ -37,7 +37,7 @@ TrackballSettings object_frame(bool skip, DragMode mode) {
 }
 
 TEST(BackTransform, SkippedInTheObjectFrameTheModelTurnsAboutTheWrongAxis) {
-  const glm::quat start = glm::angleAxis(k_half_pi, glm::vec3(1, 0, 0));
+  const glm::quat start = glm::angleAxis(kHalfPi, glm::vec3(1, 0, 0));
   for (DragMode mode : {DragMode::absolute, DragMode::incremental}) {
     const glm::quat right = drag_right(object_frame(false, mode), start);
     glm::quat reference;
@@ -56,7 +56,7 @@ TEST(BackTransform, SkippedInTheObjectFrameTheModelTurnsAboutTheWrongAxis) {
 }
 
 TEST(BackTransform, TheWorldFrameWithAnUnturnedCameraShowsNoDifference) {
-  const glm::quat start = glm::angleAxis(k_half_pi, glm::vec3(1, 0, 0));
+  const glm::quat start = glm::angleAxis(kHalfPi, glm::vec3(1, 0, 0));
   TrackballSettings s = object_frame(true, DragMode::absolute);
   s.frame = RotationFrame::world;
   glm::quat reference;

@@ -16,7 +16,7 @@ namespace {
 using test::deg;
 using test::rotation_angle;
 
-const glm::vec3 k_centre(0.0f, 0.0f, 1.0f);
+const glm::vec3 kCentre(0.0f, 0.0f, 1.0f);
 
 glm::vec3 random_on_ball(std::mt19937& rng) {
   std::uniform_real_distribution<float> u(-1.2f, 1.2f);
@@ -26,16 +26,16 @@ glm::vec3 random_on_ball(std::mt19937& rng) {
 TEST(DragRotation, RightwardDragTurnsAboutPlusYAndMovesTheFrontRight) {
   const glm::vec3 p1 = project_to_surface(ProjectionSurface::sphere, {0.1f, 0.0f}, 1.0f);
   for (ArcAngle rule : {ArcAngle::single, ArcAngle::doubled}) {
-    const glm::quat q = drag_rotation(k_centre, p1, rule, 1.0f);
+    const glm::quat q = drag_rotation(kCentre, p1, rule, 1.0f);
     EXPECT_GT(q.y, 0.0f);
-    EXPECT_GT((q * k_centre).x, 0.0f);
+    EXPECT_GT((q * kCentre).x, 0.0f);
   }
 }
 
 TEST(DragRotation, ShoemakeCentreToRimIsHalfATurn) {
-  const glm::quat q = drag_rotation(k_centre, {1.0f, 0.0f, 0.0f}, ArcAngle::doubled, 1.0f);
+  const glm::quat q = drag_rotation(kCentre, {1.0f, 0.0f, 0.0f}, ArcAngle::doubled, 1.0f);
   EXPECT_NEAR(deg(rotation_angle(q)), 180.0, 1e-4);
-  const glm::quat single = drag_rotation(k_centre, {1.0f, 0.0f, 0.0f}, ArcAngle::single, 1.0f);
+  const glm::quat single = drag_rotation(kCentre, {1.0f, 0.0f, 0.0f}, ArcAngle::single, 1.0f);
   EXPECT_NEAR(deg(rotation_angle(single)), 90.0, 1e-4);
 }
 
@@ -76,10 +76,10 @@ TEST(DragRotation, ShoemakeTangentialMotionOutsideTheRimRollsByTwiceTheAngle) {
 
 TEST(DragRotation, GainMultipliesTheAngle) {
   const glm::vec3 p1 = glm::normalize(glm::vec3(0.3f, 0.2f, 0.9f));
-  const double base = rotation_angle(drag_rotation(k_centre, p1, ArcAngle::single, 1.0f));
-  EXPECT_NEAR(rotation_angle(drag_rotation(k_centre, p1, ArcAngle::single, 2.5f)), 2.5 * base, 1e-5);
-  EXPECT_NEAR(rotation_angle(drag_rotation(k_centre, p1, ArcAngle::doubled, 1.0f)), 2.0 * base, 1e-5);
-  EXPECT_NEAR(rotation_angle(drag_rotation(k_centre, p1, ArcAngle::doubled, 0.5f)), base, 1e-5);
+  const double base = rotation_angle(drag_rotation(kCentre, p1, ArcAngle::single, 1.0f));
+  EXPECT_NEAR(rotation_angle(drag_rotation(kCentre, p1, ArcAngle::single, 2.5f)), 2.5 * base, 1e-5);
+  EXPECT_NEAR(rotation_angle(drag_rotation(kCentre, p1, ArcAngle::doubled, 1.0f)), 2.0 * base, 1e-5);
+  EXPECT_NEAR(rotation_angle(drag_rotation(kCentre, p1, ArcAngle::doubled, 0.5f)), base, 1e-5);
 }
 
 TEST(DragRotation, ZeroLengthOneUlpAndAntiparallelDragsGiveNoNaN) {
@@ -102,9 +102,9 @@ TEST(DragRotation, ZeroLengthOneUlpAndAntiparallelDragsGiveNoNaN) {
 }
 
 TEST(DragRotation, NonFiniteInputIsTheIdentity) {
-  EXPECT_EQ(drag_rotation({NAN, 0, 1}, k_centre, ArcAngle::single, 1.0f), glm::quat(1, 0, 0, 0));
-  EXPECT_EQ(drag_rotation(k_centre, {0, INFINITY, 1}, ArcAngle::doubled, 1.0f), glm::quat(1, 0, 0, 0));
-  EXPECT_EQ(drag_rotation(glm::vec3(0.0f), k_centre, ArcAngle::doubled, 1.0f), glm::quat(1, 0, 0, 0));
+  EXPECT_EQ(drag_rotation({NAN, 0, 1}, kCentre, ArcAngle::single, 1.0f), glm::quat(1, 0, 0, 0));
+  EXPECT_EQ(drag_rotation(kCentre, {0, INFINITY, 1}, ArcAngle::doubled, 1.0f), glm::quat(1, 0, 0, 0));
+  EXPECT_EQ(drag_rotation(glm::vec3(0.0f), kCentre, ArcAngle::doubled, 1.0f), glm::quat(1, 0, 0, 0));
 }
 
 TEST(DragRotation, AngleAboutAxisIsSignedAndIgnoresTheAxialPart) {

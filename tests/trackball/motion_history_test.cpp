@@ -37,7 +37,7 @@ TEST(MotionHistory, OneSampleIsNoVelocityAndTheRingNeverGrows) {
   h.add(0.0, glm::quat(1, 0, 0, 0));
   EXPECT_EQ(h.velocity(0.0, 0.1, RotationFrame::world).speed_rad_s, 0.0);
   for (int i = 0; i < 1000; ++i) h.add(i * 1e-3, glm::angleAxis(1e-3f * i, glm::vec3(0, 0, 1)));
-  EXPECT_EQ(h.size(), MotionHistory::capacity);
+  EXPECT_EQ(h.size(), MotionHistory::kCapacity);
   EXPECT_NEAR(h.velocity(0.999, 0.1, RotationFrame::world).speed_rad_s, 1.0, 1e-3);
 }
 

@@ -12,20 +12,20 @@
 namespace qv {
 namespace {
 
-constexpr float k_r = 0.8f;  // the literature's radius
+constexpr float kR = 0.8f;  // the literature's radius
 
 TEST(ProjectionSurface, BellSeamHeightIsRadiusOverRootTwoFromBothSides) {
-  const float seam = k_r / std::sqrt(2.0f);
-  const float below = surface_height(ProjectionSurface::bell, std::nextafter(seam, 0.0f), k_r);
-  const float above = surface_height(ProjectionSurface::bell, std::nextafter(seam, 1.0f), k_r);
+  const float seam = kR / std::sqrt(2.0f);
+  const float below = surface_height(ProjectionSurface::bell, std::nextafter(seam, 0.0f), kR);
+  const float above = surface_height(ProjectionSurface::bell, std::nextafter(seam, 1.0f), kR);
   EXPECT_NEAR(below, seam, 1e-6f);
   EXPECT_NEAR(above, seam, 1e-6f);
 }
 
 TEST(ProjectionSurface, BellSeamSlopeIsMinusOneFromBothSidesButCurvatureJumps) {
-  const double seam = k_r / std::sqrt(2.0);
+  const double seam = kR / std::sqrt(2.0);
   const double h = 1e-3;
-  auto z = [](double d) { return double(surface_height(ProjectionSurface::bell, float(d), k_r)); };
+  auto z = [](double d) { return double(surface_height(ProjectionSurface::bell, float(d), kR)); };
   const double left_slope = (z(seam) - z(seam - h)) / h;
   const double right_slope = (z(seam + h) - z(seam)) / h;
   // Truncation error |z''| h / 2 = 2 sqrt(2) / r * h / 2 ~ 1.8e-3.
@@ -35,23 +35,23 @@ TEST(ProjectionSurface, BellSeamSlopeIsMinusOneFromBothSidesButCurvatureJumps) {
   const double hh = 1e-2;
   const double left_curv = (z(seam) - 2 * z(seam - hh) + z(seam - 2 * hh)) / (hh * hh);
   const double right_curv = (z(seam + 2 * hh) - 2 * z(seam + hh) + z(seam)) / (hh * hh);
-  EXPECT_NEAR(left_curv, -2.0 * std::sqrt(2.0) / k_r, 0.3);
-  EXPECT_NEAR(right_curv, 2.0 * std::sqrt(2.0) / k_r, 0.3);
+  EXPECT_NEAR(left_curv, -2.0 * std::sqrt(2.0) / kR, 0.3);
+  EXPECT_NEAR(right_curv, 2.0 * std::sqrt(2.0) / kR, 0.3);
 }
 
 TEST(ProjectionSurface, BellHasNoDeadZoneOutsideTheBall) {
   for (float d : {1.0f, 2.0f, 10.0f}) {
-    const glm::vec3 p = project_to_surface(ProjectionSurface::bell, {d, 0.0f}, k_r);
+    const glm::vec3 p = project_to_surface(ProjectionSurface::bell, {d, 0.0f}, kR);
     EXPECT_FLOAT_EQ(p.x, d);  // the pointer is not pulled: motion keeps turning the model
-    EXPECT_NEAR(p.z, k_r * k_r / (2 * d), 1e-6f);
+    EXPECT_NEAR(p.z, kR * kR / (2 * d), 1e-6f);
     EXPECT_GT(p.z, 0.0f);
   }
 }
 
 TEST(ProjectionSurface, CentreToSeamIsFortyFiveDegrees) {
-  const float seam = k_r / std::sqrt(2.0f);
-  const glm::vec3 c = project_to_surface(ProjectionSurface::bell, {0.0f, 0.0f}, k_r);
-  const glm::vec3 s = project_to_surface(ProjectionSurface::bell, {0.0f, seam}, k_r);
+  const float seam = kR / std::sqrt(2.0f);
+  const glm::vec3 c = project_to_surface(ProjectionSurface::bell, {0.0f, 0.0f}, kR);
+  const glm::vec3 s = project_to_surface(ProjectionSurface::bell, {0.0f, seam}, kR);
   const double angle = std::atan2(glm::length(glm::cross(c, s)), glm::dot(c, s));
   EXPECT_NEAR(test::deg(angle), 45.0, 1e-4);
 }

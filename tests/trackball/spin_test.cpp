@@ -38,10 +38,10 @@ TEST(Spin, DampedTotalIsOmegaTimesHalfLifeOverLnTwo) {
   const double omega0 = 3.0, h = 0.4;
   EXPECT_NEAR(spin_total_angle_rad(omega0, h), omega0 * h / std::log(2.0), 1e-12);
   const double stop = spin_stop_time_s(omega0, h);
-  EXPECT_NEAR(spin_speed_rad_s(omega0, h, stop), k_spin_stop_rad_s, 1e-12);
+  EXPECT_NEAR(spin_speed_rad_s(omega0, h, stop), kSpinStopRadS, 1e-12);
   // What is left after the stop is the tail of a spin at the stop speed.
-  EXPECT_NEAR(spin_total_angle_rad(omega0, h) - spin_angle_rad(omega0, h, stop),
-              spin_total_angle_rad(k_spin_stop_rad_s, h), 1e-12);
+  EXPECT_NEAR(spin_total_angle_rad(omega0, h) - spin_angle_rad(omega0, h, stop), spin_total_angle_rad(kSpinStopRadS, h),
+              1e-12);
 }
 
 TEST(Spin, NegativeTimeTurnsNothing) {

@@ -19,7 +19,7 @@ namespace {
 using test::deg;
 using test::rotation_angle;
 
-constexpr double k_pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 
 Trackball make(glm::vec2 size, TrackballSettings s = {}) {
   Trackball tb(s);
@@ -39,7 +39,7 @@ double drag(Trackball& tb, const std::vector<glm::vec2>& points, double t0 = 0.0
 std::vector<glm::vec2> circle(glm::vec2 centre, float radius, int steps) {
   std::vector<glm::vec2> pts;
   for (int i = 0; i <= steps; ++i) {
-    const double a = 2 * k_pi * i / steps;
+    const double a = 2 * kPi * i / steps;
     pts.push_back(centre + radius * glm::vec2(std::cos(a), std::sin(a)));
   }
   pts.back() = pts.front();
@@ -161,7 +161,7 @@ TEST(Trackball, IncrementalCircleLeavesTheLiteratureHolonomy) {
   s.spin = false;
   Trackball tb = make({1000, 1000}, s);
   drag(tb, circle({500, 500}, 100, 3600));
-  const double expected = 2 * k_pi * (1 - std::sqrt(1 - 0.25 * 0.25));
+  const double expected = 2 * kPi * (1 - std::sqrt(1 - 0.25 * 0.25));
   EXPECT_NEAR(deg(expected), 11.43, 0.01);
   EXPECT_NEAR(deg(rotation_angle(tb.orientation())), deg(expected), 0.01);
   // The loop starts and ends at the press point, so the net rotation fixes it: its axis is that point.
@@ -300,7 +300,7 @@ TEST(Trackball, SpinSpeedIsClamped) {
   drag(tb, {{200, 300}, {600, 300}});  // ~ 100 degrees in 10 ms
   ASSERT_TRUE(tb.spinning());
   tb.update(0.01);
-  EXPECT_NEAR(tb.spin_speed_rad_s(), k_pi / 2, 1e-6);
+  EXPECT_NEAR(tb.spin_speed_rad_s(), kPi / 2, 1e-6);
 }
 
 // --- Snapping ---

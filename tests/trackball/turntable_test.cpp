@@ -20,7 +20,7 @@ using test::deg;
 using test::rotation_angle;
 
 // 800x800 window, ball radius 0.8 * 400 = 320 px, centred at (400, 400).
-constexpr float k_radius_px = 320.0f;
+constexpr float kRadiusPx = 320.0f;
 
 TrackballSettings turntable(UpAxis up = UpAxis::y, bool clamp = true) {
   TrackballSettings s;
@@ -48,14 +48,14 @@ glm::vec3 up_on_screen(const glm::quat& q, UpAxis up) { return q * up_vector(up)
 
 TEST(Turntable, ARadiusToTheRightIsAQuarterTurnAboutTheUpAxis) {
   Trackball tb = make(turntable());
-  drag(tb, {400, 400}, {400 + k_radius_px, 400});
+  drag(tb, {400, 400}, {400 + kRadiusPx, 400});
   const glm::quat expected = glm::angleAxis(float(test::rad(90.0)), glm::vec3(0, 1, 0));
   EXPECT_LT(deg(rotation_angle(tb.orientation(), expected)), 1e-3);
 }
 
 TEST(Turntable, DraggingDownTipsTheTopTowardsTheViewer) {
   Trackball tb = make(turntable());
-  drag(tb, {400, 400}, {400, 400 + k_radius_px / 3});  // 30 degrees
+  drag(tb, {400, 400}, {400, 400 + kRadiusPx / 3});  // 30 degrees
   const glm::vec3 u = up_on_screen(tb.orientation(), UpAxis::y);
   EXPECT_NEAR(u.z, std::sin(test::rad(30.0)), 1e-5);
   EXPECT_NEAR(u.y, std::cos(test::rad(30.0)), 1e-5);
@@ -66,7 +66,7 @@ TEST(Turntable, TheElevationStopsAtTheViewDirectionWhenClamped) {
   drag(clamped, {400, 100}, {400, 700});  // 600 px = 168.75 degrees down
   EXPECT_NEAR(up_on_screen(clamped.orientation(), UpAxis::y).z, 1.0f, 1e-5f);
   // Back up by 30 degrees from the stop moves at once (the clamp keeps no debt).
-  drag(clamped, {400, 400}, {400, 400 - k_radius_px / 3});
+  drag(clamped, {400, 400}, {400, 400 - kRadiusPx / 3});
   EXPECT_NEAR(up_on_screen(clamped.orientation(), UpAxis::y).z, std::cos(test::rad(30.0)), 1e-5);
 
   Trackball free = make(turntable(UpAxis::y, false));

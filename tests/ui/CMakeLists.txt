@@ -1,5 +1,5 @@
-# Tests of src/ui: the panels' pure logic (drift, gimbal rings, interpolation player, typed input, ini
-# settings) and ImGui frames run headless (a context, fonts built, no renderer) to prove every panel draws.
+# Tests of src/ui: the panels' pure logic (typed input, number formats, layout, ini settings) and ImGui
+# frames run headless (a context, fonts built, no renderer) to prove every panel draws.
 file(GLOB UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ui_tests ${UI_TEST_SOURCES})
 target_link_libraries(ui_tests PRIVATE ui GTest::gtest_main)

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include "lessons/interpolation_player.h"
 #include "ui/gimbal_panel.h"
-#include "ui/interpolation_player.h"
 #include "ui/panel_settings_ini.h"
 #include "ui/panels.h"
 #include "ui/plot.h"
@@ -51,6 +51,7 @@ class PanelsFrame : public ::testing::Test {
   ViewerSettings viewer_settings_;
   PanelContext context_;
   PanelState state_;
+  PanelSettingsBinding settings_binding_{&state_, &viewer_settings_.axis_demo};  // as long as the context
 };
 
 TEST_F(PanelsFrame, DefaultLayoutOpensTrackballAndOrientationAndKeepsTheCentreClear) {
@@ -330,8 +331,8 @@ TEST_F(PanelsFrame, SkippingTheBackTransformShowsTheWrongAndTheRightRotationSide
 }
 
 TEST_F(PanelsFrame, PanelChoicesGoThroughImGuisIniReaderAndWriter) {
-  register_panel_settings_handler(&state_, &viewer_settings_.axis_demo);
-  register_panel_settings_handler(&state_, &viewer_settings_.axis_demo);  // once only
+  register_panel_settings_handler(&settings_binding_);
+  register_panel_settings_handler(&settings_binding_);  // once only
   const char* ini =
       "[quatview][Panels]\nconvention=zxz\ncompare=1\nrecent=/m.glb\nnarrow_tab=2\naxis_demo=1\n"
       "axis_angle_deg=60\n\n";

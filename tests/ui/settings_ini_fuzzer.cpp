@@ -44,7 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const bool ready = [] {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
-    qv::register_panel_settings_handler(&g_state, &g_axis_demo);
+    static qv::PanelSettingsBinding binding{&g_state, &g_axis_demo};
+    qv::register_panel_settings_handler(&binding);
     return true;
   }();
   (void)ready;

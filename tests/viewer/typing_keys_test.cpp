@@ -63,9 +63,9 @@ TEST_F(TypingKeysTest, OverAPanelALetterNeverReachesTheViewButCtrlFKeysAndEscDo)
 TEST_F(TypingKeysTest, OverTheViewALetterActsOnceNoOtherFollowsWithinTheGap) {
   const DragMode mode = settings().mode;
   viewer.handle(key("m", 1.0));
-  viewer.advance(1.0 + TypingFilter::max_gap_s * 0.5);
+  viewer.advance(1.0 + TypingFilter::kMaxGapS * 0.5);
   EXPECT_EQ(settings().mode, mode) << "held: it may be the start of typing";
-  viewer.advance(1.0 + TypingFilter::max_gap_s);
+  viewer.advance(1.0 + TypingFilter::kMaxGapS);
   EXPECT_NE(settings().mode, mode);
 }
 

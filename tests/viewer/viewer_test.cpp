@@ -62,11 +62,11 @@ struct ViewerTest : ::testing::Test {
     s.spin = false;
     viewer.trackball().set_settings(s);
   }
-  // A letter key acts once TypingFilter::max_gap_s passed without another (typing_filter.h).
+  // A letter key acts once TypingFilter::kMaxGapS passed without another (typing_filter.h).
   bool handle(const InputEvent& e) {
     viewer.advance(e.time_s);
     const bool changed = viewer.handle(e);
-    if (e.type == T::key) viewer.advance(e.time_s + TypingFilter::max_gap_s);
+    if (e.type == T::key) viewer.advance(e.time_s + TypingFilter::kMaxGapS);
     return changed;
   }
   // A drag from the ball's centre by (dx, dy) window units over 0.2 s, released where it last moved.
@@ -115,7 +115,7 @@ TEST_F(ViewerTest, ADampedSpinEndsWhenWhatIsLeftOfItIsUnderHalfAPixel) {
   EXPECT_FALSE(viewer.trackball().spinning());
   EXPECT_GE(last_remaining, 0.5);         // it was still visible a frame before it stopped
   EXPECT_LT(last_remaining, 0.5 * 1.02);  // and no later than needed (0.01 s of decay is 1.4 %)
-  EXPECT_FALSE(viewer.in_motion(t_s + Viewer::still_delay_s));
+  EXPECT_FALSE(viewer.in_motion(t_s + Viewer::kStillDelayS));
 }
 
 TEST_F(ViewerTest, AFlicksSpinSpeedIsThePointersAngularSpeedOverItsLast100ms) {
@@ -236,9 +236,9 @@ TEST_F(ViewerTest, StatusMessagesExpireOrGoWhenTheirFactChanges) {
   EXPECT_EQ(viewer.status(), "") << "R moves the rotation centre back: the notice is stale";
   viewer.advance(10.0);
   viewer.set_status("saved /tmp/quatview-1.png");
-  viewer.advance(10.0 + Viewer::status_lifetime_s * 0.5);
+  viewer.advance(10.0 + Viewer::kStatusLifetimeS * 0.5);
   EXPECT_EQ(viewer.status(), "saved /tmp/quatview-1.png");
-  viewer.advance(10.0 + Viewer::status_lifetime_s + 0.1);
+  viewer.advance(10.0 + Viewer::kStatusLifetimeS + 0.1);
   EXPECT_EQ(viewer.status(), "");
 }
 
@@ -363,7 +363,7 @@ TEST(ViewerCameras, CStepsThroughTheFilesPlacedCamerasAndBack) {
     e.key = "c";
     e.time_s = t;
     viewer.handle(e);
-    viewer.advance(t + TypingFilter::max_gap_s);
+    viewer.advance(t + TypingFilter::kMaxGapS);
   };
   press_c(1.0);
   EXPECT_EQ(viewer.camera_state().file_camera, 0);

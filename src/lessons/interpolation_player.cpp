@@ -1,4 +1,4 @@
-#include "ui/interpolation_player.h"
+#include "lessons/interpolation_player.h"
 
 #include <algorithm>
 #include <cmath>

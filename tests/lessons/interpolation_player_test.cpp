@@ -1,6 +1,6 @@
 // Tests of ui/interpolation_player.h: how play, pause and scrub map wall-clock time to t, and the
 // methods' end points and speeds (Shoemake 1985: slerp turns at a constant rate, nlerp does not).
-#include "ui/interpolation_player.h"
+#include "lessons/interpolation_player.h"
 
 #include <cmath>
 

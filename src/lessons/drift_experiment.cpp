@@ -1,4 +1,4 @@
-#include "ui/drift_experiment.h"
+#include "lessons/drift_experiment.h"
 
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "ui/gimbal_rings.h"
+#include "lessons/gimbal_rings.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "ui/euler_demo.h"
+#include "lessons/euler_demo.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "ui/four_gimbals.h"
+#include "lessons/four_gimbals.h"
 
 #include <cmath>
 

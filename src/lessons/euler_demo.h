@@ -9,9 +9,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "lessons/gimbal_presets.h"
+#include "lessons/interpolation_player.h"
 #include "math/euler.h"
-#include "ui/gimbal_presets.h"
-#include "ui/interpolation_player.h"
 
 namespace qv {
 

@@ -1,6 +1,6 @@
 // Tests of ui/euler_demo.h: the demo lerps the typed triples, not angles re-extracted from the
 // orientations, so what it shows is what the numbers say.
-#include "ui/euler_demo.h"
+#include "lessons/euler_demo.h"
 
 #include <gtest/gtest.h>
 

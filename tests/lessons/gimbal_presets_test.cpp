@@ -3,9 +3,9 @@
 // (the slide's slider values turn 139.15 degrees, as `rotation convert rpy:12.8,19.8,136` does), the
 // table is yaw, pitch, roll for every preset, and the Apollo 11 preset builds Rz(roll) Ry(yaw) Rx(pitch) from Collins'
 // pad values, matrices written out by hand here.
-#include "ui/gimbal_presets.h"
+#include "lessons/gimbal_presets.h"
 
-#include "ui/euler_demo.h"
+#include "lessons/euler_demo.h"
 
 #include <cmath>
 

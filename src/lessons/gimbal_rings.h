@@ -13,8 +13,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lessons/world_segment.h"
 #include "math/euler.h"
-#include "ui/world_segment.h"
 
 namespace qv {
 

@@ -12,7 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
-#include "ui/interpolation_player.h"
+#include "lessons/interpolation_player.h"
 
 namespace qv {
 

@@ -1,4 +1,4 @@
-#include "ui/quaternion_space.h"
+#include "lessons/quaternion_space.h"
 
 #include <algorithm>
 #include <cmath>

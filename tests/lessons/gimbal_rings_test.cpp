@@ -1,7 +1,7 @@
 // Tests of ui/gimbal_rings.h: the outer and inner rings align exactly at gimbal lock in every
 // convention, and elsewhere their axes are apart by the hand-derived amount; the inner ring carries the
 // orientation euler_to_quat builds.
-#include "ui/gimbal_rings.h"
+#include "lessons/gimbal_rings.h"
 
 #include <cmath>
 #include <random>

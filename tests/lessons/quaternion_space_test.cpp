@@ -2,7 +2,7 @@
 // opposite balls; a path through w = 0 leaves one ball and enters the other at the same surface point;
 // the belt trick's quaternion after 360 degrees is -q0 (the model back where it started) and after 720
 // degrees q0 (worked by hand: cos(180 deg) = -1); a long-way slerp crosses from one ball to the other.
-#include "ui/quaternion_space.h"
+#include "lessons/quaternion_space.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // Tests of ui/four_gimbals.h: the four gimbals hold exactly the orientation asked for, their middle
 // gimbal stays at right angles in every convention, and on a path through the three-gimbal set's lock
 // the four-gimbal set keeps its margin while its redundant gimbal turns smoothly.
-#include "ui/four_gimbals.h"
+#include "lessons/four_gimbals.h"
 
 #include <cmath>
 #include <random>

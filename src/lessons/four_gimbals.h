@@ -14,8 +14,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "lessons/gimbal_rings.h"
 #include "math/euler.h"
-#include "ui/gimbal_rings.h"
 
 namespace qv {
 

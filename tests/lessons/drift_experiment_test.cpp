@@ -1,7 +1,7 @@
 // Tests of ui/drift_experiment.h: correction keeps both representations on the rotations, and without
 // it the float matrix drifts further than the float quaternion (measured: ~1.3e-3 against ~4.7e-4 after
 // 1e6 steps, docs/viewer.md). The measures are checked on hand-built inputs.
-#include "ui/drift_experiment.h"
+#include "lessons/drift_experiment.h"
 
 #include <cmath>
 

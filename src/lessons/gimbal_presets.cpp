@@ -1,4 +1,4 @@
-#include "ui/gimbal_presets.h"
+#include "lessons/gimbal_presets.h"
 
 #include "math/named_euler.h"
 
