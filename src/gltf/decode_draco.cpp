@@ -9,19 +9,19 @@
 #include "gltf/accessor_reader.h"
 #include "gltf/draco_header.h"
 #include "gltf/extension_value.h"
+#include "gltf/message_number.h"
+#include "gltf/primitive_mode.h"
 
 namespace qv {
 namespace {
 
-std::string str(std::uint64_t value) { return std::to_string(value); }
-
 // What a stream may declare per byte of itself. A regular grid of 8 million triangles compressed as hard
 // as libdraco 1.5 can (speed 0, 11-bit positions) is 69 triangles per byte, a 2-bit one 500; real meshes
 // at the default speed are 1 to 4. A stream declaring more is a bomb, not a mesh.
-constexpr std::uint64_t k_draco_elements_per_byte = 256;
+constexpr std::uint64_t kDracoElementsPerByte = 256;
 // libdraco's own tables while it decodes (corner table, attribute values, the mesh): about 59 bytes per
 // triangle measured on that grid; counted against the byte cap before it runs.
-constexpr std::uint64_t k_draco_bytes_per_face = 64;
+constexpr std::uint64_t kDracoBytesPerFace = 64;
 
 int type_components(int type) {
   switch (type) {
@@ -72,7 +72,7 @@ class DracoDecoder {
       return refuse("bufferView is missing or does not exist");
     }
     if (!ext.Has("attributes") || !ext.Get("attributes").IsObject()) return refuse("attributes is missing");
-    if (primitive->mode != -1 && primitive->mode != TINYGLTF_MODE_TRIANGLES) {
+    if (primitive->mode != -1 && primitive->mode != kModeTriangles) {
       return refuse("mode " + std::to_string(primitive->mode) + " is not TRIANGLES");
     }
     if (primitive->indices < 0 || size_t(primitive->indices) >= model_.accessors.size()) {
@@ -190,7 +190,7 @@ class DracoDecoder {
         primitive->attributes[p.semantic] = new_index;
       }
     }
-    primitive->mode = TINYGLTF_MODE_TRIANGLES;
+    primitive->mode = kModeTriangles;
     return true;
   }
 
@@ -219,12 +219,12 @@ class DracoDecoder {
                       std::to_string(found->second) + " has " + str(count));
       }
     }
-    const std::uint64_t most = k_draco_elements_per_byte * size;
+    const std::uint64_t most = kDracoElementsPerByte * size;
     if (counts->faces > most || counts->vertices > most) {
       return refuse("the stream declares " + str(counts->faces) + " triangles and " + str(counts->vertices) +
-                    " vertices in " + str(size) + " bytes, more than " + str(k_draco_elements_per_byte) + " per byte");
+                    " vertices in " + str(size) + " bytes, more than " + str(kDracoElementsPerByte) + " per byte");
     }
-    if (std::uint64_t(counts->faces) * k_draco_bytes_per_face > budget_) {
+    if (std::uint64_t(counts->faces) * kDracoBytesPerFace > budget_) {
       return refuse("decoding " + str(counts->faces) + " triangles needs more than the byte cap leaves");
     }
     return true;

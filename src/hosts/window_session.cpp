@@ -126,7 +126,7 @@ void WindowSession::run_panels() {
 }
 
 void WindowSession::draw_still_pieces() {
-  if (viewer_.still_in_progress()) viewer_.draw_still_pieces(FrameComposition::piece_target_ms);
+  if (viewer_.still_in_progress()) viewer_.draw_still_pieces(FrameComposition::kPieceTargetMs);
 }
 
 void WindowSession::draw_view() { viewer_.draw(window_.framebuffer_size()); }

@@ -16,7 +16,7 @@
 namespace qv {
 namespace {
 
-constexpr const char* k_event_list =
+constexpr const char* kEventList =
     "one of press, move, release, scroll, key, drop, resize, orient, camera, open, action, set, size, view, frame";
 
 std::string quoted(std::string_view s) { return json_quote(s); }
@@ -174,7 +174,7 @@ Expected<EventScript> parse_event_script(std::string_view text) {
         pressed = 0;
       }
     } else {
-      p.fail("unknown event " + quoted(event_name) + " (" + k_event_list + ")");
+      p.fail("unknown event " + quoted(event_name) + " (" + kEventList + ")");
       return failed();
     }
     if (!ok) return failed();
@@ -187,19 +187,19 @@ Expected<EventScript> parse_event_script(std::string_view text) {
 Expected<EventScript> read_event_script_file(const std::string& path) {
   const std::string name = printable(path);
   try {
-    // Streamed and bounded before the parser sees a byte: memory stays under max_script_bytes of
-    // text plus max_script_events events, whatever the file (see event_script.h).
+    // Streamed and bounded before the parser sees a byte: memory stays under kMaxScriptBytes of
+    // text plus kMaxScriptEvents events, whatever the file (see event_script.h).
     std::string text;
     std::uint64_t events = 0;
     LineLimits limits;
-    limits.max_line_bytes = max_script_line_bytes;
-    limits.max_file_bytes = max_script_bytes;
-    limits.max_lines = 4 * max_script_events;
+    limits.max_line_bytes = kMaxScriptLineBytes;
+    limits.max_file_bytes = kMaxScriptBytes;
+    limits.max_lines = 4 * kMaxScriptEvents;
     const Expected<void> read =
         read_lines_bounded(path, limits, [&](std::string_view line, std::uint64_t number) -> Expected<void> {
-          if (line.find_first_not_of(" \t\r") != std::string_view::npos && ++events > max_script_events) {
+          if (line.find_first_not_of(" \t\r") != std::string_view::npos && ++events > kMaxScriptEvents) {
             return fail(ErrorKind::bad_input, "line " + std::to_string(number) + ": more than " +
-                                                  std::to_string(max_script_events) +
+                                                  std::to_string(kMaxScriptEvents) +
                                                   " events (the cap of an event script)");
           }
           text.append(line.data(), line.size());

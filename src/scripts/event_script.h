@@ -22,6 +22,7 @@
 #include <glm/vec4.hpp>
 
 #include "error/error.h"
+#include "image/render_size.h"
 #include "input/input_event.h"
 #include "scripts/line_parser.h"
 #include "trackball/settings_fields.h"
@@ -62,11 +63,11 @@ struct EventScript {
 // \"z\" in a move event".
 Expected<EventScript> parse_event_script(std::string_view text);
 
-// Bounds of a script file: what read_event_script_file holds in memory is at most max_script_bytes of
-// text plus max_script_events events, whatever the file.
-constexpr std::size_t max_script_events = 1'000'000;
-constexpr std::size_t max_script_line_bytes = 64 * 1024;
-constexpr std::uint64_t max_script_bytes = 64ull << 20;
+// Bounds of a script file: what read_event_script_file holds in memory is at most kMaxScriptBytes of
+// text plus kMaxScriptEvents events, whatever the file.
+constexpr std::size_t kMaxScriptEvents = 1'000'000;
+constexpr std::size_t kMaxScriptLineBytes = 64 * 1024;
+constexpr std::uint64_t kMaxScriptBytes = 64ull << 20;
 
 // Reads and parses a file; errors start with the path. Only a regular file is read (a FIFO, a device or
 // a directory is refused at once, without blocking), line by line within the bounds above.

@@ -70,9 +70,9 @@ bool LineParser::position(InputEvent* e) {
 bool LineParser::window_size(glm::ivec2* out) {
   double w, h;
   if (!number("width", &w) || !number("height", &h)) return false;
-  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > max_script_window_side ||
-      h > max_script_window_side)
-    return fail("width and height must be whole numbers in [1, " + std::to_string(max_script_window_side) + "]");
+  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > kMaxScriptWindowSide ||
+      h > kMaxScriptWindowSide)
+    return fail("width and height must be whole numbers in [1, " + std::to_string(kMaxScriptWindowSide) + "]");
   if (const Expected<void> fits = check_render_size(w, h); !fits) return fail(fits.error().message);
   *out = glm::ivec2(static_cast<int>(w), static_cast<int>(h));
   return true;
@@ -82,9 +82,9 @@ bool LineParser::view(glm::vec4* viewport, glm::quat* tilt) {
   float x = 0, y = 0, w = 0, h = 0;
   if (!float_number("x", &x) || !float_number("y", &y) || !float_number("width", &w) || !float_number("height", &h))
     return false;
-  const float side = static_cast<float>(max_script_window_side);
+  const float side = static_cast<float>(kMaxScriptWindowSide);
   if (x < 0 || y < 0 || w < 0 || h < 0 || x + w > side || y + h > side)
-    return fail("a view's x, y, width and height must lie in [0, " + std::to_string(max_script_window_side) + "]");
+    return fail("a view's x, y, width and height must lie in [0, " + std::to_string(kMaxScriptWindowSide) + "]");
   *viewport = {x, y, w, h};
   *tilt = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
   if (!has("tilt")) return true;

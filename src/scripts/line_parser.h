@@ -11,14 +11,15 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "image/render_size.h"
 #include "input/input_event.h"
 #include "json/json_value.h"
 
 namespace qv {
 
-// The largest window a script may describe, per side; it must also pass check_render_size (render_size.h:
-// at most 2^26 pixels), so a 52-byte script cannot ask for a 16384 x 16384 render.
-constexpr int max_script_window_side = 16384;
+// The largest window a script may describe, per side: the render cap's side; it must also pass
+// check_render_size (at most 2^26 pixels), so a 52-byte script cannot ask for a 16384 x 16384 render.
+constexpr int kMaxScriptWindowSide = kMaxRenderSide;
 
 class LineParser {
  public:
@@ -41,9 +42,9 @@ class LineParser {
 
   // "x" and "y": a float keeps them exactly as the window reported them.
   bool position(InputEvent* e);
-  // "width" and "height": whole numbers in [1, max_script_window_side] that pass check_render_size.
+  // "width" and "height": whole numbers in [1, kMaxScriptWindowSide] that pass check_render_size.
   bool window_size(glm::ivec2* out);
-  // A viewport inside a window of at most max_script_window_side per side, and an optional unit "tilt".
+  // A viewport inside a window of at most kMaxScriptWindowSide per side, and an optional unit "tilt".
   bool view(glm::vec4* viewport, glm::quat* tilt);
   bool button(MouseButton* out);  // optional "button", left when absent
   bool mods(Modifiers* out);      // optional "mods"

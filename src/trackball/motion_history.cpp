@@ -9,8 +9,8 @@ namespace qv {
 
 void MotionHistory::add(double t_s, const glm::quat& orientation) {
   ring_[head_] = {t_s, orientation};
-  head_ = (head_ + 1) % capacity;
-  if (count_ < capacity) ++count_;
+  head_ = (head_ + 1) % kCapacity;
+  if (count_ < kCapacity) ++count_;
 }
 
 double MotionHistory::newest_time_s() const {
@@ -26,7 +26,7 @@ AngularVelocity MotionHistory::velocity(double t_end_s, double window_s, Rotatio
   while (start + 1 < count_ && from_newest(start + 1).t_s >= t_end_s - window_s) ++start;
   // Events that arrived together (a slow frame delivers its moves at one time) say nothing about the
   // time between them: measure from an older sample until the span is long enough to mean something.
-  while (start + 1 < count_ && t_end_s - from_newest(start).t_s < min_span_s) ++start;
+  while (start + 1 < count_ && t_end_s - from_newest(start).t_s < kMinSpanS) ++start;
   const Sample& oldest = from_newest(start);
   const double span_s = t_end_s - oldest.t_s;
   if (!(span_s > 0.0)) return result;

@@ -21,7 +21,7 @@ struct AngularVelocity {
 
 class MotionHistory {
  public:
-  static constexpr std::size_t capacity = 64;
+  static constexpr std::size_t kCapacity = 64;
 
   void clear() { count_ = 0; }
   void add(double t_s, const glm::quat& orientation);
@@ -32,10 +32,10 @@ class MotionHistory {
   // The mean angular velocity from the oldest sample no older than window_s before t_end_s to the newest
   // sample, divided by the time from that sample to t_end_s (a pause before release slows the result).
   // When only the newest sample is that recent, the one before it is the start; when the start is less
-  // than min_span_s before t_end_s (events a slow frame delivered together carry one time), older samples
+  // than kMinSpanS before t_end_s (events a slow frame delivered together carry one time), older samples
   // are, until the span reaches it. Nothing (speed 0) when the newest sample is older than window_s, or
   // there are fewer than two samples.
-  static constexpr double min_span_s = 0.008;
+  static constexpr double kMinSpanS = 0.008;
   AngularVelocity velocity(double t_end_s, double window_s, RotationFrame frame) const;
 
  private:
@@ -43,9 +43,9 @@ class MotionHistory {
     double t_s;
     glm::quat q;
   };
-  const Sample& from_newest(std::size_t i) const { return ring_[(head_ + capacity - 1 - i) % capacity]; }
+  const Sample& from_newest(std::size_t i) const { return ring_[(head_ + kCapacity - 1 - i) % kCapacity]; }
 
-  std::array<Sample, capacity> ring_{};
+  std::array<Sample, kCapacity> ring_{};
   std::size_t head_ = 0;  // next slot to write
   std::size_t count_ = 0;
 };

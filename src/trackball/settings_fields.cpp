@@ -28,14 +28,14 @@ auto& member(Values& v) {
 }
 
 template <auto M>
-constexpr bool of_trackball = std::is_same_v<typename MemberOf<decltype(M)>::owner, TrackballSettings>;
+constexpr bool kOfTrackball = std::is_same_v<typename MemberOf<decltype(M)>::owner, TrackballSettings>;
 
 template <auto M>
 SettingField choice(const char* name, int count, const char* description) {
   using Enum = typename MemberOf<decltype(M)>::type;
   return {name,
           SettingKind::choice,
-          of_trackball<M>,
+          kOfTrackball<M>,
           count,
           [](int value) { return name_of(static_cast<Enum>(value)); },
           0.0f,
@@ -50,7 +50,7 @@ template <auto M>
 SettingField flag(const char* name, const char* description) {
   return {name,
           SettingKind::flag,
-          of_trackball<M>,
+          kOfTrackball<M>,
           0,
           nullptr,
           0.0f,
@@ -65,7 +65,7 @@ template <auto M>
 SettingField number(const char* name, float min, float max, const char* unit, const char* description) {
   return {name,
           SettingKind::number,
-          of_trackball<M>,
+          kOfTrackball<M>,
           0,
           nullptr,
           min,
@@ -79,7 +79,7 @@ SettingField number(const char* name, float min, float max, const char* unit, co
 using TS = TrackballSettings;
 
 // --- The table ---
-const std::vector<SettingField> k_fields = {
+const std::vector<SettingField> kFields = {
     choice<&TS::mode>("variant", 3,
                       "absolute: rotation(press point → current point) · press orientation, path independent; "
                       "incremental: rotation(previous → current) accumulated; turntable: no ball — horizontal motion "
@@ -142,10 +142,10 @@ const std::vector<SettingField> k_fields = {
 
 }  // namespace
 
-const std::vector<SettingField>& setting_fields() { return k_fields; }
+const std::vector<SettingField>& setting_fields() { return kFields; }
 
 const SettingField* find_setting(std::string_view name) {
-  for (const SettingField& f : k_fields)
+  for (const SettingField& f : kFields)
     if (name == f.name) return &f;
   return nullptr;
 }
@@ -160,41 +160,41 @@ Expected<void> check_setting(const SettingField& f, double value) {
 }
 
 SettingBits setting_bit(std::string_view name) {
-  for (std::size_t i = 0; i < k_fields.size(); ++i)
-    if (name == k_fields[i].name) return SettingBits(1) << i;
+  for (std::size_t i = 0; i < kFields.size(); ++i)
+    if (name == kFields[i].name) return SettingBits(1) << i;
   return 0;
 }
 
 SettingBits trackball_setting_bits() {
   SettingBits bits = 0;
-  for (std::size_t i = 0; i < k_fields.size(); ++i)
-    if (k_fields[i].of_trackball) bits |= SettingBits(1) << i;
+  for (std::size_t i = 0; i < kFields.size(); ++i)
+    if (kFields[i].kOfTrackball) bits |= SettingBits(1) << i;
   return bits;
 }
 
 SettingsChange change_all(const SettingValues& values, bool with_viewer) {
   SettingsChange change{values, 0};
-  for (std::size_t i = 0; i < k_fields.size(); ++i)
-    if (with_viewer || k_fields[i].of_trackball) change.fields |= SettingBits(1) << i;
+  for (std::size_t i = 0; i < kFields.size(); ++i)
+    if (with_viewer || kFields[i].kOfTrackball) change.fields |= SettingBits(1) << i;
   return change;
 }
 
 void apply(const SettingsChange& change, SettingValues& values) {
-  for (std::size_t i = 0; i < k_fields.size(); ++i)
-    if (change.fields & (SettingBits(1) << i)) k_fields[i].set(values, k_fields[i].get(change.values));
+  for (std::size_t i = 0; i < kFields.size(); ++i)
+    if (change.fields & (SettingBits(1) << i)) kFields[i].set(values, kFields[i].get(change.values));
 }
 
 SettingsChange change_between(const SettingValues& before, const SettingValues& after) {
   SettingsChange change{after, 0};
-  for (std::size_t i = 0; i < k_fields.size(); ++i)
-    if (k_fields[i].get(before) != k_fields[i].get(after)) change.fields |= SettingBits(1) << i;
+  for (std::size_t i = 0; i < kFields.size(); ++i)
+    if (kFields[i].get(before) != kFields[i].get(after)) change.fields |= SettingBits(1) << i;
   return change;
 }
 
 std::vector<std::string> changed_names(const SettingsChange& change) {
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < k_fields.size(); ++i)
-    if (change.fields & (SettingBits(1) << i)) names.emplace_back(k_fields[i].name);
+  for (std::size_t i = 0; i < kFields.size(); ++i)
+    if (change.fields & (SettingBits(1) << i)) names.emplace_back(kFields[i].name);
   return names;
 }
 

@@ -30,7 +30,7 @@ enum class SettingKind { choice, flag, number };
 struct SettingField {
   const char* name;  // as a "set" line and STATE.json write it
   SettingKind kind;
-  bool of_trackball;  // false: the viewer's (a "set" line names it; STATE.json's "settings" does not)
+  bool kOfTrackball;  // false: the viewer's (a "set" line names it; STATE.json's "settings" does not)
   int choice_count;   // choice: the enum's values are 0 .. choice_count - 1
   const char* (*choice_name)(int value);       // choice: the word for a value (name_of)
   float min, max;                              // number: the accepted range, inclusive

@@ -19,8 +19,8 @@ double spin_angle_rad(double omega0_rad_s, double half_life_s, double t_s) {
 }
 
 double spin_end_speed_rad_s(double rim_radius_px) {
-  if (!(rim_radius_px > 0.0) || !std::isfinite(rim_radius_px)) return k_spin_stop_rad_s;
-  return std::max(k_spin_stop_rad_s, k_spin_end_rim_px_s / rim_radius_px);
+  if (!(rim_radius_px > 0.0) || !std::isfinite(rim_radius_px)) return kSpinStopRadS;
+  return std::max(kSpinStopRadS, kSpinEndRimPxS / rim_radius_px);
 }
 
 double spin_stop_time_s(double omega0_rad_s, double half_life_s, double stop_rad_s) {

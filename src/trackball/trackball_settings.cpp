@@ -8,7 +8,7 @@ Expected<void> validate(const TrackballSettings& s) {
   // The ranges are the settings table's (settings_fields.h): the one place a setting's range is written.
   const SettingValues values{s};
   for (const SettingField& field : setting_fields()) {
-    if (!field.of_trackball) continue;
+    if (!field.kOfTrackball) continue;
     if (Expected<void> ok = check_setting(field, field.get(values)); !ok) return ok;
   }
   return {};

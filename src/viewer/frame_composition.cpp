@@ -101,7 +101,7 @@ IndexRange FrameComposition::next_piece() const {
   constexpr std::size_t kFirstPiece = 30000, kMinPiece = 3000;
   const double ms_per_index = ms_per_index_[still_quality_.samples > 1 ? 1 : 0];
   std::size_t count = fixed_piece_ > 0     ? fixed_piece_
-                      : ms_per_index > 0.0 ? static_cast<std::size_t>(piece_target_ms / ms_per_index)
+                      : ms_per_index > 0.0 ? static_cast<std::size_t>(kPieceTargetMs / ms_per_index)
                                            : kFirstPiece;
   if (fixed_piece_ == 0) count = std::max(count, kMinPiece);
   return {still_next_, std::min(count, still_indices_ - still_next_)};

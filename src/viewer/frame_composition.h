@@ -4,7 +4,7 @@
 // back buffer age is 1), only in the viewport if the scene changed and where the panels changed (their
 // damage). It also remembers the quality of the picture on screen, which decides the next still frame.
 // The window's still frame may be drawn in pieces between event polls (a range of the mesh's indices
-// each, sized to take piece_target_ms) into a layer other than the one shown, shown only when complete
+// each, sized to take kPieceTargetMs) into a layer other than the one shown, shown only when complete
 // and abandoned when input changes the scene: no input waits behind it. Pixel rectangles: framebuffer
 // pixels, GL's origin (bottom-left).
 #pragma once
@@ -51,7 +51,7 @@ class FrameComposition {
 
   // --- A still frame in pieces ---
   // A piece's drawing time aimed at: under a 60 Hz frame with the event poll and the swap beside it.
-  static constexpr double piece_target_ms = 6.0;
+  static constexpr double kPieceTargetMs = 6.0;
   // Starts drawing the scene of `key` (`indices` in all) into the second layer; the shown one stays.
   void start_still(std::uint64_t key, std::size_t indices, const FrameQuality& quality, glm::ivec2 layer_size);
   bool still_pending() const { return pending_; }

@@ -14,12 +14,12 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lessons/world_segment.h"
 #include "render/draw_region.h"
 #include "render/line_renderer.h"
 #include "render/mesh_renderer.h"
 #include "ui/view_layout.h"
 #include "ui/viewer_settings.h"
-#include "ui/world_segment.h"
 #include "viewer/camera.h"
 #include "viewer/frame_quality.h"
 

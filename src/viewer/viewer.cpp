@@ -23,16 +23,6 @@ Expected<void> Viewer::init_gl() {
 
 // --- Model ---
 
-Expected<void> Viewer::open_model_now(const std::string& path) {
-  Expected<LoadedModel> result = load_model(path);
-  if (!result) {
-    set_status(result.error().message);
-    return fail(result.error());
-  }
-  apply_model_result(std::move(result), path);
-  return {};
-}
-
 void Viewer::open_model(const std::string& path) {
   loader_.start(path);
   set_status("loading " + path);
@@ -99,13 +89,13 @@ bool Viewer::moving_by_itself() const {
          (settings_.axis_demo.enabled && settings_.axis_demo.animate);
 }
 
-bool Viewer::in_motion(double t_s) const { return moving_by_itself() || t_s - last_motion_s_ < still_delay_s; }
+bool Viewer::in_motion(double t_s) const { return moving_by_itself() || t_s - last_motion_s_ < kStillDelayS; }
 
 double Viewer::still_frame_at_s() const {
   if (!composition_.shown_interactive() || trackball_.spinning() || trackball_.snapping() || animation_requested_ ||
       last_motion_s_ < 0.0)
     return -1.0;
-  return last_motion_s_ + still_delay_s;
+  return last_motion_s_ + kStillDelayS;
 }
 
 void Viewer::set_status(const std::string& text) {
@@ -181,7 +171,7 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
   const bool changed = dirty_;
   // Input that changes the picture ends a still frame in progress: the next frame draws the new state.
   if (changed) composition_.abandon_still();
-  // A change by the pointer or the wheel keeps the frames interactive for still_delay_s; a release ends
+  // A change by the pointer or the wheel keeps the frames interactive for kStillDelayS; a release ends
   // the motion at once (a flick's spin keeps it going by itself).
   if (changed && (e.type == T::move || e.type == T::scroll) &&
       (trackball_.dragging() || panning_ || e.type == T::scroll))
@@ -305,9 +295,9 @@ void Viewer::advance(double t_s) {
   perform_due_keys(t_s);
   if (auto result = loader_.poll()) apply_model_result(std::move(*result), loader_.path());
   if (std::optional<InteractionMesh> prepared = lod_builder_.poll()) apply_levels(std::move(*prepared));
-  if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > status_lifetime_s) set_status("");
+  if (!status_.empty() && !loader_.busy() && now_s_ - status_since_s_ > kStatusLifetimeS) set_status("");
 
-  if (!flash_.empty() && now_s_ - flash_since_s_ > flash_lifetime_s) {
+  if (!flash_.empty() && now_s_ - flash_since_s_ > kFlashLifetimeS) {
     flash_.clear();
     dirty_ = true;
   }
@@ -337,7 +327,7 @@ FrameQuality Viewer::automatic_frame_quality(double t_s) const {
   // A comparison playing (its copies replace the model, nothing else moves) keeps the still picture: the
   // copies' detail is what it shows.
   const bool comparison_playing = hide_model_ && !trackball_.dragging() && !trackball_.spinning() &&
-                                  !trackball_.snapping() && t_s - last_motion_s_ >= still_delay_s;
+                                  !trackball_.snapping() && t_s - last_motion_s_ >= kStillDelayS;
   if (settings_.interactive_frames && in_motion(t_s) && !comparison_playing) return interactive_quality_.interactive();
   // Progressive: after an interactive frame that was not the full picture (a simplified level, fewer
   // samples, a smaller scale) the still frame comes in two, the full mesh at full resolution without
@@ -403,7 +393,7 @@ void Viewer::draw(glm::ivec2 framebuffer_size) {
         // is quick); until then the layer shows the picture before.
         if (!composition_.still_pending())
           composition_.start_still(key, still_index_count(), quality, scene_params_.layer_size);
-        draw_still_pieces(FrameComposition::piece_target_ms, true);
+        draw_still_pieces(FrameComposition::kPieceTargetMs, true);
       } else {
         draw_scene(true);
         composition_.drew_into_layer(key);

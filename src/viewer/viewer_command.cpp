@@ -4,7 +4,7 @@ namespace qv {
 namespace {
 
 // In ViewerAction's order (key_bindings.h).
-constexpr const char* k_action_names[] = {
+constexpr const char* kActionNames[] = {
     "cancel",
     "quit",
     "reset",
@@ -37,7 +37,7 @@ constexpr const char* k_action_names[] = {
     "zoom_in",
     "zoom_out",
 };
-static_assert(sizeof(k_action_names) / sizeof(k_action_names[0]) == static_cast<int>(ViewerAction::zoom_out) + 1,
+static_assert(sizeof(kActionNames) / sizeof(kActionNames[0]) == static_cast<int>(ViewerAction::zoom_out) + 1,
               "one name per ViewerAction");
 
 template <typename... F>
@@ -56,11 +56,11 @@ const char* command_name(const ViewerCommand& command) {
                     command);
 }
 
-const char* name_of(ViewerAction action) { return k_action_names[static_cast<int>(action)]; }
+const char* name_of(ViewerAction action) { return kActionNames[static_cast<int>(action)]; }
 
 std::optional<ViewerAction> parse_viewer_action(std::string_view name) {
   for (int i = 0; i <= static_cast<int>(ViewerAction::zoom_out); ++i)
-    if (name == k_action_names[i]) return static_cast<ViewerAction>(i);
+    if (name == kActionNames[i]) return static_cast<ViewerAction>(i);
   return std::nullopt;
 }
 

@@ -239,7 +239,7 @@ TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsamp
     ASSERT_TRUE(viewer_.frame_quality().interactive);
     ASSERT_LT(viewer_.frame_quality().samples, 4);
   }
-  t += Viewer::still_delay_s + 0.05;  // held still mid-drag (a release now would fling it into a spin)
+  t += Viewer::kStillDelayS + 0.05;  // held still mid-drag (a release now would fling it into a spin)
   ASSERT_TRUE(viewer_.still_frame_due(t));
   viewer_.advance(t);  // an advance before the frame's own (as a replay does) decides the same
   frame(t, false);
@@ -327,7 +327,7 @@ TEST_F(FrameLayers, AStillFrameInPiecesIsAbandonedByInputThatChangesThePicture) 
     ASSERT_TRUE(viewer_.frame_quality().interactive);
   }
   const std::vector<std::uint8_t> interactive = pixels();
-  t += Viewer::still_delay_s + 0.05;  // held still mid-drag: the still frame is due
+  t += Viewer::kStillDelayS + 0.05;  // held still mid-drag: the still frame is due
   ASSERT_TRUE(viewer_.still_frame_due(t));
   frame(t, false);
   ASSERT_TRUE(viewer_.still_in_progress());

@@ -16,7 +16,7 @@
 namespace qv {
 namespace {
 
-const char* k_example =
+const char* kExample =
     "{\"t\":0,\"event\":\"size\",\"width\":800,\"height\":600}\n"
     "{\"t\":0,\"event\":\"set\",\"variant\":\"incremental\",\"surface\":\"bell\",\"angle\":\"single\",\"gain\":1,"
     "\"spin\":true,\"half_life_s\":0.5,\"snap_deg\":10,\"frame\":\"world\"}\n"
@@ -46,7 +46,7 @@ using Type = InputEvent::Type;
 const SettingsChange& settings_of(const ScriptEvent& e) { return std::get<ChangeSettings>(e.command).change; }
 
 TEST(EventScript, TheDocumentedExampleParses) {
-  const Expected<EventScript> r = parse_event_script(k_example);
+  const Expected<EventScript> r = parse_event_script(kExample);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   const auto& ev = r->events;
   ASSERT_EQ(ev.size(), 14u);

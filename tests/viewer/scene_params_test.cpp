@@ -129,8 +129,8 @@ TEST(SceneParams, GhostsSideBySideAreTurnedShrunkAndSeenFromInFrontInTheirCells)
   const glm::vec3 tip = s.pivot + glm::vec3(1.0f, 0.0f, 0.0f);
   const glm::vec3 seen[] = {s.pivot + glm::vec3(0.0f, 0.5f, 0.0f), s.pivot + glm::vec3(0.5f, 0.0f, 0.0f)};
   for (std::size_t i = 0; i < ghosts.size(); ++i) {
-    const glm::vec2 from_centre = ndc(p.ghosts[i].projection, p.ghosts[i].view, turned(p.ghosts[i], tip)) -
-                                  ndc(P, V, s.pivot + ghosts[i].offset);
+    const glm::vec2 from_centre =
+        ndc(p.ghosts[i].projection, p.ghosts[i].view, turned(p.ghosts[i], tip)) - ndc(P, V, s.pivot + ghosts[i].offset);
     const glm::vec2 at_pivot = ndc(P, V, seen[i]) - ndc(P, V, s.pivot);
     EXPECT_NEAR(from_centre.x, at_pivot.x, 1e-5f) << "ghost " << i;
     EXPECT_NEAR(from_centre.y, at_pivot.y, 1e-5f) << "ghost " << i;
