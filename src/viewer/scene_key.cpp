@@ -25,7 +25,7 @@ class Hasher {
       add(value.size());
       for (const auto& element : value) add(element);
     } else if constexpr (std::is_aggregate_v<T>) {
-      for_each_field(value, [this](const auto& member) { add(member); });
+      for_each_field(value, [&](const auto& member) { add(member); });
     } else {
       static_assert(std::is_trivially_copyable_v<T> && sizeof(T) % alignof(T) == 0, "hash values, not objects");
       add_bytes(&value, sizeof value);
