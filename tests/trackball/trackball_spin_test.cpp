@@ -9,28 +9,16 @@
 #include <glm/geometric.hpp>
 
 #include "rotation_test_util.h"
+#include "trackball_drag_util.h"
 
 namespace qv {
 namespace {
 
+using test::drag;
+using test::make;
 using test::rotation_angle;
 
 constexpr double kPi = 3.14159265358979323846;
-
-Trackball make(glm::vec2 size, TrackballSettings s = {}) {
-  Trackball tb(s);
-  tb.set_viewport(size);
-  return tb;
-}
-
-// Drags through the points at 10 ms per event; returns the time of the release.
-double drag(Trackball& tb, const std::vector<glm::vec2>& points, double t0 = 0.0, PressOptions mods = {}) {
-  double t = t0;
-  tb.press(points.front(), mods, t);
-  for (size_t i = 1; i < points.size(); ++i) tb.move(points[i], t += 0.01);
-  tb.release(points.back(), t);
-  return t;
-}
 
 // --- Spin ---
 
