@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "cli/arg_parse.h"
+#include "cli/camera_angle_option.h"
 #include "cli/render_reference.h"
 #include "cli/render_sequence.h"
 #include "fileio/atomic_file.h"
@@ -36,13 +37,14 @@ const ArgumentSpec& render_arguments() {
         {"--size", "", 1, "WxH", "picture size in pixels (default 800x600)"},
         {"--orientation", "", 1, "SPEC",
          "model orientation, any `quatview rotation` SPEC, e.g. quat:w,x,y,z,\n"
-         "axis:x,y,z:DEG, euler:ZXY:30,20,10 (default: identity, front facing you)"},
+         "axis:x,y,z:DEG, euler:ZXY:30,20,10 (default: identity, the front forward)"},
         {"--zoom", "", 1, "F", "camera zoom factor (default 1; the model's bounding sphere fills the view)"},
         {"--overlay", "", 0, "", "draw the trackball overlay (ball silhouette, Bell's seam, drag arc)"},
         {"--shading", "", 1, "pbr|flat",
          "pbr (default): metallic-roughness materials under a studio rig and\n"
          "environment; flat: base colour, one light (the teaching shading)"},
         {"--camera", "", 1, "N", "look through the model file's camera N (quatview info lists them)"},
+        camera_angle_option_spec(),
         {"--frame", "", 1, "still|interactive",
          "still (default): the full picture; interactive: what the window draws while\n"
          "the model moves, at its coarsest (the smallest simplified mesh; from 50,000\n"
@@ -95,6 +97,7 @@ struct RenderArgs {
   bool flat_shading = false;
   bool interactive_frame = false;
   int file_camera = -1;
+  CameraAngle camera_angle = CameraAngle::three_quarter;
   std::string script;
   std::string state_out;
   std::string panels;
@@ -168,6 +171,9 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
       return usage_error(err, "--camera takes a camera index, got " + quoted_printable(*v));
     a.file_camera = int(index);
   }
+  const Expected<CameraAngle> angle = camera_angle_option(given);
+  if (!angle) return usage_error(err, angle.error().message);
+  a.camera_angle = *angle;
   a.ui = given.has("--ui");
   a.panels = given.value_or("--panels", "");
   a.script = given.value_or("--script", "");
@@ -227,6 +233,7 @@ int run_render_command(const std::vector<std::string>& args, std::ostream& out, 
   options.flat_shading = a.flat_shading;
   options.interactive_frame = a.interactive_frame;
   options.file_camera = a.file_camera;
+  options.camera_angle = a.camera_angle;
   options.ui = a.ui;
   options.script_path = a.script;
   options.state = !a.state_out.empty();

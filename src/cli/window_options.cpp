@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "cli/arg_parse.h"
+#include "cli/camera_angle_option.h"
 #include "fileio/atomic_file.h"
 #include "fileio/distinct_files.h"
 #include "text/printable.h"
@@ -24,6 +25,7 @@ const ArgumentSpec& window_arguments() {
        {"--interactive-frames", "", 1, "on|off",
         "lighter frames while the model moves, the full picture 0.1 s after it rests (default on;\n"
         "off: every frame is the full picture)"},
+       camera_angle_option_spec(),
        {"--exit-after", "", 1, "SECONDS", ""},
        {"--screenshot-on-exit", "", 1, "FILE.png", ""},
        {"--version", "", 0, "", "print the version and exit"},
@@ -108,6 +110,9 @@ Expected<WindowCommand> parse_window_options(const std::vector<std::string>& arg
       return fail(ErrorKind::bad_input, "--interactive-frames takes on or off, got " + quoted_printable(*v));
     options.interactive_frames = *v == "on";
   }
+  const Expected<CameraAngle> angle = camera_angle_option(given);
+  if (!angle) return fail(angle.error());
+  options.camera_angle = *angle;
   return command;
 }
 

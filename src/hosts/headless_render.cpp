@@ -112,6 +112,7 @@ Expected<HeadlessPicture> render_headless(const std::string& model_path, const H
   viewer->settings().shading = options.flat_shading ? Shading::flat : Shading::pbr;
   viewer->settings().show_panels = options.ui;
   viewer->camera_state().zoom = options.zoom;
+  viewer->set_camera_angle(options.camera_angle);
   if (options.file_camera >= 0) {
     const auto& cameras = viewer->model_summary().cameras;
     if (size_t(options.file_camera) >= cameras.size() || !cameras[size_t(options.file_camera)].placed) {

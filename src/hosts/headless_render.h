@@ -13,6 +13,7 @@
 #include "error/error.h"
 #include "image/image.h"
 #include "scripts/trajectory_trace.h"
+#include "trackball/settings_fields.h"
 #include "ui/view_layout.h"
 
 namespace qv {
@@ -27,9 +28,10 @@ struct HeadlessOptions {
   bool flat_shading = false;  // the flat teaching shading instead of the metallic-roughness PBR
   // The window's interactive frame at its coarsest (viewer/frame_quality.h) instead of the still one.
   bool interactive_frame = false;
-  int file_camera = -1;     // look through the model file's camera of this index (-1: the framing)
-  std::string script_path;  // event script to replay first (JSON Lines)
-  bool state = false;       // make STATE.json's text after the replay (HeadlessPicture::state_json)
+  int file_camera = -1;  // look through the model file's camera of this index (-1: the framing)
+  CameraAngle camera_angle = SettingValues{}.camera_angle;  // the framing's angle (trackball/camera_angle.h)
+  std::string script_path;                                  // event script to replay first (JSON Lines)
+  bool state = false;  // make STATE.json's text after the replay (HeadlessPicture::state_json)
   // With ui: an imgui.ini to start from (which panels are open, the panel choices kept there), read
   // only; the pictures of a panel's sections are made this way.
   std::string panels_ini_path;

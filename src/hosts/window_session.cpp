@@ -53,10 +53,11 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
   viewer_.set_still_in_pieces(true);
   viewer_.set_builds_levels(true);
   viewer_.settings().interactive_frames = options_.interactive_frames;
+  viewer_.set_camera_angle(options_.camera_angle);
   viewer_.panel_state().model.default_output_folder = default_pictures_folder(process_environment());
   if (!options_.record_path.empty())
-    recorder_.start(window_.window_size(), {viewer_.trackball().settings(), viewer_.settings().interactive_frames},
-                    viewer_.settings().ball_follows_model, window_.time_s());
+    recorder_.start(window_.window_size(), viewer_.setting_values(), viewer_.settings().ball_follows_model,
+                    window_.time_s());
 }
 
 double WindowSession::wait_timeout_s() const {
@@ -213,8 +214,7 @@ void WindowSession::toggle_recording(double now) {
     return;
   }
   if (!recorder_.recording()) {
-    recorder_.start(window_.window_size(), {viewer_.trackball().settings(), viewer_.settings().interactive_frames},
-                    viewer_.settings().ball_follows_model, now);
+    recorder_.start(window_.window_size(), viewer_.setting_values(), viewer_.settings().ball_follows_model, now);
     viewer_.set_status("recording events (F9 stops)");
     return;
   }

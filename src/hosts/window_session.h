@@ -37,6 +37,7 @@ struct WindowOptions {
   std::string screenshot_on_exit;  // write the last frame here when quitting (tests)
   float content_scale = 0.0f;      // --content-scale: 1 or 2 (0: the monitor's)
   bool interactive_frames = true;  // --interactive-frames on|off (viewer/frame_quality.h)
+  CameraAngle camera_angle = SettingValues{}.camera_angle;  // --camera-angle (trackball/camera_angle.h)
 };
 
 // The window's still frames are drawn with this many samples (interactive frames may drop them).

@@ -5,12 +5,14 @@
 
 namespace qv {
 
-void DragRecord::press(glm::vec2 px, glm::vec2 viewport, const BallGeometry& ball, const glm::quat& orientation) {
+void DragRecord::press(glm::vec2 px, glm::vec2 viewport, const BallGeometry& ball, const glm::quat& orientation,
+                       const glm::quat& camera_rotation) {
   active_ = true;
   current_ = LabDrag{};
   current_.path.name = "the last drag";
   current_.path.window = viewport;
   current_.start = orientation;
+  current_.camera_rotation = camera_rotation;
   const float half_side = 0.5f * std::min(viewport.x, viewport.y);
   // Within the trackball's range of radius_fraction (trackball_settings.h).
   current_.radius_fraction = half_side > 0.0f ? std::clamp(ball.radius_px.x / half_side, 0.05f, 10.0f) : 0.8f;

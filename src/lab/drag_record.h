@@ -1,7 +1,7 @@
 // drag_record.h: the last trackball drag as the pointer made it, kept for the lab ("compare this drag").
 // Positions arrive in window units with the trackball's ball at that moment; the record hands the drag
 // over as the lab replays named paths: the ball centred in its viewport, its radius as a radius_fraction,
-// and the orientation at the press.
+// the orientation at the press and the camera's (the trackball's axes are the camera's).
 #pragma once
 
 #include <cstddef>
@@ -18,13 +18,15 @@ struct LabDrag {
   PointerPath path;  // ball centred in path.window
   float radius_fraction = 0.8f;
   glm::quat start{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::quat camera_rotation{1.0f, 0.0f, 0.0f, 0.0f};  // Trackball::camera_rotation() at the press
 };
 
 class DragRecord {
  public:
   static constexpr std::size_t kMaxPoints = 100000;  // a longer drag keeps its first points and its release
 
-  void press(glm::vec2 px, glm::vec2 viewport, const BallGeometry& ball, const glm::quat& orientation);
+  void press(glm::vec2 px, glm::vec2 viewport, const BallGeometry& ball, const glm::quat& orientation,
+             const glm::quat& camera_rotation);
   void move(glm::vec2 px);
   // Ends the drag; one that never moved (a click) keeps the previous record.
   void release(glm::vec2 px);

@@ -50,10 +50,12 @@ double twist_about_view_deg(const glm::quat& q) {
   return a;
 }
 
-LabMeasures measure(const LabVariant& variant, const PointerPath& path, const glm::quat& start) {
+LabMeasures measure(const LabVariant& variant, const PointerPath& path, const glm::quat& start,
+                    const glm::quat& camera_rotation) {
   LabMeasures m;
   m.variant = variant;
   Trackball tb = lab_trackball(variant.settings, path.window);
+  tb.set_camera_rotation(camera_rotation);
   tb.set_orientation(start);
   const glm::quat from = tb.orientation();  // renormalised
   glm::quat previous = from;
@@ -118,12 +120,14 @@ std::vector<LabVariant> lab_variants(float radius_fraction) {
   return out;
 }
 
-LabResult run_trackball_lab(const PointerPath& path, float radius_fraction, const glm::quat& start) {
+LabResult run_trackball_lab(const PointerPath& path, float radius_fraction, const glm::quat& start,
+                            const glm::quat& camera_rotation) {
   LabResult result;
   result.path = path;
   result.radius_fraction = radius_fraction;
   result.start = start;
-  for (const LabVariant& v : lab_variants(radius_fraction)) result.variants.push_back(measure(v, path, start));
+  for (const LabVariant& v : lab_variants(radius_fraction))
+    result.variants.push_back(measure(v, path, start, camera_rotation));
   return result;
 }
 

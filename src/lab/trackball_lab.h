@@ -44,10 +44,11 @@ struct LabResult {
   std::vector<LabMeasures> variants;
 };
 
-// Replays `path` through every variant from the unit orientation `start`. Precondition:
-// path.points.size() >= 2, a positive window.
+// Replays `path` through every variant from the unit orientation `start`, the camera turned by
+// camera_rotation (Trackball::set_camera_rotation). Precondition: path.points.size() >= 2, a positive window.
 LabResult run_trackball_lab(const PointerPath& path, float radius_fraction,
-                            const glm::quat& start = glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
+                            const glm::quat& start = glm::quat(1.0f, 0.0f, 0.0f, 0.0f),
+                            const glm::quat& camera_rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
 
 // The angle per pixel (degrees) of a one-pixel drag from px, the mean of the horizontal and the
 // vertical one, for the settings in a window of the given size.

@@ -83,6 +83,12 @@ void write_trackball_state(JsonWriter& json, const Trackball& tb, double time_s,
 
   // The same keys and names as an event script's "set" line, so this object can be pasted into one.
   json.key("settings").raw(format_settings_object(s));
+  // The camera's orientation in the world [w, x, y, z] (the camera angle's tilt undone): drags turn about
+  // camera-space axes taken through it.
+  const glm::quat camera = tb.camera_rotation();
+  json.key("camera_rotation").begin_array();
+  for (float c : {camera.w, camera.x, camera.y, camera.z}) json.value_shortest_float(c);
+  json.end_array();
 
   json.key("dragging").value(tb.dragging());
   json.key("snapping").value(tb.snapping());

@@ -2,6 +2,7 @@
 // --state-out STATE.json`), for tests and scripts to check. Keys (docs/event-script.md):
 //   "time_s", "orientation" {the keys of `quatview rotation convert --json`}, "window_size" [w, h],
 //   "ball" {"center_px": [x, y], "radius_px": [rx, ry]}, "settings" {the keys of a "set" line},
+//   "camera_rotation" [w, x, y, z] (the camera in the world: camera_angle.h's tilt undone),
 //   "dragging", "snapping", "spinning", "spin" {"frame", "axis", "speed_rad_s", "speed_deg_s",
 //   "angular_velocity_rad_s"}, "undo_depth", "redo_depth", and with the panels (`render --ui`) "layout"
 //   {"window": [w, h], "viewport": [x, y, w, h], "panels": [{"name", "rect": [x, y, w, h], "open"}]}, and

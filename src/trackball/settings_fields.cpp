@@ -138,6 +138,12 @@ const std::vector<SettingField> kFields = {
         "rests ([viewer.md](viewer.md#interactive-and-still-frames)); the window records it when the Model panel's "
         "checkbox changes, a replay keeps it (a headless picture is always the still frame unless `render --frame "
         "interactive`); not in STATE.json's `settings`"),
+    choice<&SettingValues::camera_angle>(
+        "camera_angle", 2,
+        "the viewer's: three-quarter (the default) looks from 20° above and 30° to the right of the front, so a model "
+        "shows its front, side and top; straight-on looks along −Z at the front exactly. The camera turns, not the "
+        "model (the identity stays the identity), and the trackball's camera-space axes with it (`camera_rotation` "
+        "in STATE.json). Key `v`, the Model panel, `--camera-angle`; not in STATE.json's `settings`"),
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 // settings_fields.h: the one table of the settings an event script's "set" line may name — every field
-// of TrackballSettings and the viewer's interactive_frames — one row each {name, member, kind, range or
-// choices, description}. Parsing and writing "set" lines, STATE.json's "settings", validate(), diffing
+// of TrackballSettings and the viewer's interactive_frames and camera_angle — one row each {name, member, kind, range
+// or choices, description}. Parsing and writing "set" lines, STATE.json's "settings", validate(), diffing
 // (change_between), applying and the docs' list (docs/event-script.md, compared by a test) all read the
 // rows, so a new setting is one new row in settings_fields.cpp. Numbers are floats in the units their
 // names say (degrees, seconds); a choice is an enum whose values 0 .. count-1 are named by name_of().
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "error/error.h"
+#include "trackball/camera_angle.h"
 #include "trackball/trackball_settings.h"
 
 namespace qv {
@@ -23,6 +24,8 @@ struct SettingValues {
   // The viewer's: lighter frames while moving (viewer/frame_quality.h). Only the window draws interactive
   // frames; a headless replay keeps the value and draws its still picture.
   bool interactive_frames = true;
+  // The viewer's: where its camera looks from (camera_angle.h); the trackball's camera-space axes turn with it.
+  CameraAngle camera_angle = CameraAngle::three_quarter;
 };
 
 enum class SettingKind { choice, flag, number };

@@ -62,6 +62,7 @@ class Trackball {
   const BallGeometry& ball() const { return ball_; }
   // The camera's orientation in the world (rotates camera-space axes into world space); unit.
   void set_camera_rotation(const glm::quat& world_from_camera);
+  glm::quat camera_rotation() const { return world_from_camera_; }
 
   // --- Pointer events ---
   // A press stops any spin or snap animation where it is; constrain_to_axis constrains the whole drag to

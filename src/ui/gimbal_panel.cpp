@@ -141,14 +141,13 @@ void draw_frame_note(PanelState& state, const GimbalPreset& preset) {
 }  // namespace
 
 glm::quat gimbal_view_tilt() {
-  // From 20 degrees above and 30 degrees to the right: at the zero pose the rings' planes (the coordinate
+  // The three-quarter view, whatever the camera angle: at the zero pose the rings' planes (the coordinate
   // planes) are all seen at an angle, none edge-on.
-  return glm::normalize(glm::angleAxis(glm::radians(20.0f), glm::vec3(1.0f, 0.0f, 0.0f)) *
-                        glm::angleAxis(glm::radians(-30.0f), glm::vec3(0.0f, 1.0f, 0.0f)));
+  return camera_angle_tilt(CameraAngle::three_quarter);
 }
 
-glm::quat panel_view_tilt(const PanelOutput& out) {
-  if (!out.gimbal_view && !out.lecture_view) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+glm::quat panel_view_tilt(const PanelOutput& out, CameraAngle angle) {
+  if (!out.gimbal_view && !out.lecture_view) return camera_angle_tilt(angle);
   const glm::quat tilt = gimbal_view_tilt();
   if (!out.lecture_view) return tilt;
   return glm::normalize(tilt * glm::angleAxis(glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f)));  // +z up

@@ -28,8 +28,8 @@ GimbalPreset current_gimbal_preset(const PanelState& state);
 // the side, so that no ring of the zero pose is edge-on.
 glm::quat gimbal_view_tilt();
 // The tilt the panels' output asks for: the gimbal view, and with the lecture's frame its up (+z) turned
-// up on the screen (seen from behind the aircraft, above and to the side); otherwise none.
-glm::quat panel_view_tilt(const PanelOutput& out);
+// up on the screen (seen from behind the aircraft, above and to the side); otherwise the camera angle's.
+glm::quat panel_view_tilt(const PanelOutput& out, CameraAngle angle);
 
 // Where the four-gimbal mode puts its two copies, for a model of bounding radius `radius`: in a viewport
 // wider than tall three gimbals on the left and four on the right, else three above and four below.

@@ -91,7 +91,7 @@ void draw_lab_section(const PanelContext& context, LabSectionState& state) {
   const LabDrag* drag = context.last_drag;
   ImGui::BeginDisabled(drag == nullptr);
   if (ImGui::Button("compare this drag") && drag)
-    state.result = run_trackball_lab(drag->path, drag->radius_fraction, drag->start);
+    state.result = run_trackball_lab(drag->path, drag->radius_fraction, drag->start, drag->camera_rotation);
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("replay the last drag through every trackball variant (quatview trackball-lab)");

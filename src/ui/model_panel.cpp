@@ -55,6 +55,22 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
   } else if (!m.path.empty() && !m.levels_note.empty()) {
     fitted_text("moving: " + m.levels_note);  // "full mesh (why)"
   }
+  // The camera's angle (V): the framing seen from three-quarter or straight on; a file camera has its own.
+  int angle = context.viewer->camera_angle == CameraAngle::three_quarter ? 0 : 1;
+  ImGui::BeginDisabled(m.active_camera >= 0);
+  ImGui::TextUnformatted("view (V)");
+  ImGui::SameLine();
+  bool angle_changed = ImGui::RadioButton("three-quarter", &angle, 0);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "from 20° above and 30° to the right of the front: front, side and top at once.\n"
+        "The camera turns, not the model: the orientation stays what it was.");
+  ImGui::SameLine();
+  angle_changed |= ImGui::RadioButton("straight on", &angle, 1);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("along -Z at the front: a face exactly (keys 1-6 turn each face there)");
+  ImGui::EndDisabled();
+  if (angle_changed) out.camera_angle = angle == 0 ? CameraAngle::three_quarter : CameraAngle::straight_on;
   if (!m.cameras.empty()) {
     // The framing, then each camera of the file (C steps through them the same way).
     const char* current = m.active_camera < 0 || m.active_camera >= int(m.cameras.size())

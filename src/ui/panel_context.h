@@ -87,9 +87,10 @@ struct PanelOutput {
   bool undo = false, redo = false, reset = false, snap = false, upright = false;
   std::optional<std::string> open_path;  // open this model
   bool reload = false;
-  std::optional<int> camera;           // look through ModelInfo::cameras[*camera], -1 the framing
-  std::string status;                  // a notice for the status line (e.g. "copied ...")
-  bool output_folder_changed = false;  // ModelPanelState::output_folder was chosen (imgui.ini keeps it)
+  std::optional<int> camera;                // look through ModelInfo::cameras[*camera], -1 the framing
+  std::optional<CameraAngle> camera_angle;  // look from this angle (ViewerSettings::camera_angle)
+  std::string status;                       // a notice for the status line (e.g. "copied ...")
+  bool output_folder_changed = false;       // ModelPanelState::output_folder was chosen (imgui.ini keeps it)
 
   // Drawn this frame in the scene.
   std::vector<WorldSegment> lines;
@@ -114,6 +115,7 @@ struct PanelOutput {
     output_folder_changed = false;
     open_path.reset();
     camera.reset();
+    camera_angle.reset();
     status.clear();
     lines.clear();
     ghosts.clear();

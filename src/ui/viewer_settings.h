@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "trackball/camera_angle.h"
+
 namespace qv {
 
 // How the vertex shader gets the arbitrary-axis rotation: as a quaternion and a pivot (p + q (v - p) q*),
@@ -45,8 +47,10 @@ struct ViewerSettings {
   bool interactive_frames = true;
   bool show_panels = true;
   bool show_help = false;
-  bool dock_panels = true;         // panels stacked at the left and right edges; off: free, moved by hand
-  bool orbit_camera = false;       // false: the trackball rotates the object; true: the camera orbits it
+  bool dock_panels = true;    // panels stacked at the left and right edges; off: free, moved by hand
+  bool orbit_camera = false;  // false: the trackball rotates the object; true: the camera orbits it
+  // Where the camera looks from (trackball/camera_angle.h); the Viewer turns its camera by set_camera_angle().
+  CameraAngle camera_angle = CameraAngle::three_quarter;
   bool ball_follows_model = true;  // the ball is the model's projected bounding sphere
   float content_scale = 1.0f;      // HiDPI, from the host: fonts and panel widths scale by it
   glm::vec3 background{0.13f, 0.14f, 0.16f};

@@ -1,5 +1,6 @@
-// camera.h: a perspective camera framed on the model's world bounding sphere. It looks down −Z at the
-// sphere's centre with +Y up, so a glTF asset's front (+Z) faces the viewer and its top (+Y) is up. The
+// camera.h: a perspective camera framed on the model's world bounding sphere. Untilted it looks down −Z at
+// the sphere's centre with +Y up, so a glTF asset's front (+Z) faces the viewer and its top (+Y) is up; the
+// tilt turns the scene first (the camera angle, trackball/camera_angle.h, or the gimbal view). The
 // same sphere, projected, is the trackball's ball (a drag on the model's silhouette grabs its surface).
 // The camera frames the 3D viewport, the rectangle of the window the panels leave (view_layout.h).
 #pragma once

@@ -33,6 +33,7 @@ enum class ViewerAction {
   toggle_overlay,
   toggle_shading,
   cycle_camera,
+  toggle_camera_angle,
   toggle_panels,
   toggle_help,
   screenshot,

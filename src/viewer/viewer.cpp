@@ -11,7 +11,7 @@
 
 namespace qv {
 
-Viewer::Viewer() = default;
+Viewer::Viewer() { camera_state_.tilt = camera_angle_tilt(settings_.camera_angle); }
 Viewer::~Viewer() = default;
 
 Expected<void> Viewer::init_gl() {
@@ -132,7 +132,8 @@ bool Viewer::handle(const InputEvent& e, bool ui_captured_mouse, bool ui_capture
         bool was_moving = trackball_.spinning() || trackball_.snapping();
         trackball_.press(px, PressOptions{e.mods.shift}, e.time_s);
         if (trackball_.dragging())
-          drag_record_.press(px, trackball_.viewport(), trackball_.ball(), trackball_.orientation());
+          drag_record_.press(px, trackball_.viewport(), trackball_.ball(), trackball_.orientation(),
+                             trackball_.camera_rotation());
         dirty_ = was_moving || settings_.show_overlay;  // the overlay shows the drag's start
       } else {
         begin_pan(px);
@@ -216,6 +217,21 @@ void Viewer::set_view_tilt(const glm::quat& tilt) {
   if (t == camera_state_.tilt) return;
   camera_state_.tilt = t;
   dirty_ = true;
+}
+
+void Viewer::set_camera_angle(CameraAngle angle) {
+  settings_.camera_angle = angle;
+  set_view_tilt(camera_angle_tilt(angle));
+}
+
+SettingValues Viewer::setting_values() const {
+  return SettingValues{trackball_.settings(), settings_.interactive_frames, settings_.camera_angle};
+}
+
+void Viewer::take_setting_values(const SettingValues& values) {
+  settings_.interactive_frames = values.interactive_frames;
+  if (values.camera_angle != settings_.camera_angle) set_camera_angle(values.camera_angle);
+  trackball_.set_settings(values.trackball);
 }
 
 void Viewer::set_model_frame(const glm::quat& frame) {

@@ -22,6 +22,7 @@
 #include "render/gpu_mesh.h"
 #include "render/line_renderer.h"
 #include "render/mesh_renderer.h"
+#include "trackball/settings_fields.h"
 #include "trackball/trackball.h"
 #include "ui/panel_context.h"
 #include "ui/panel_state.h"
@@ -114,6 +115,13 @@ class Viewer {
   // The scene turned before the camera sees it (camera.h; the gimbal view); the trackball's drags follow.
   void set_view_tilt(const glm::quat& tilt);
   glm::quat view_tilt() const { return camera_state_.tilt; }
+  // The camera's angle (settings().camera_angle) and the tilt it gives; the panels' gimbal view overrides
+  // the tilt while it shows.
+  void set_camera_angle(CameraAngle angle);
+  // The settings a "set" line names (settings_fields.h): the trackball's and the viewer's, as they are now;
+  // take_setting_values() sets them all (values already checked).
+  SettingValues setting_values() const;
+  void take_setting_values(const SettingValues& values);
   // The camera for a viewport, as the next frame will frame it (labels placed before the frame is drawn).
   CameraView camera_for(const ScreenRect& viewport) const { return frame_camera(bounds_, camera_state_, viewport); }
   // Advances time to t_s (loading, camera, ball, spin, snap, animations, status expiry) without drawing.

@@ -146,6 +146,10 @@ void Viewer::perform(ViewerAction action, double t_s) {
       break;
     }
     case A::toggle_shading: settings_.shading = settings_.shading == Shading::pbr ? Shading::flat : Shading::pbr; break;
+    case A::toggle_camera_angle:
+      set_camera_angle(settings_.camera_angle == CameraAngle::three_quarter ? CameraAngle::straight_on
+                                                                            : CameraAngle::three_quarter);
+      break;
     case A::toggle_panels: settings_.show_panels = !settings_.show_panels; break;
     case A::toggle_help: settings_.show_help = !settings_.show_help; break;
     case A::screenshot:
@@ -182,6 +186,7 @@ const char* Viewer::flash_name(ViewerAction action) {
     case A::toggle_help: return "help";
     case A::toggle_shading: return "shading";
     case A::cycle_camera: return "camera";
+    case A::toggle_camera_angle: return "view";
     default: return "";
   }
 }
@@ -214,6 +219,7 @@ std::string Viewer::action_state(ViewerAction action) const {
     case A::toggle_panels: return settings_.show_panels ? "shown" : "hidden (Tab shows them)";
     case A::toggle_help: return settings_.show_help ? "shown" : "";
     case A::toggle_shading: return settings_.shading == Shading::pbr ? "PBR" : "flat";
+    case A::toggle_camera_angle: return name_of(settings_.camera_angle);
     case A::cycle_camera: {
       const CameraSummary* camera = active_file_camera();
       if (!camera) return "framing";

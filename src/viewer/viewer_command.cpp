@@ -28,6 +28,7 @@ constexpr const char* kActionNames[] = {
     "toggle_overlay",
     "toggle_shading",
     "cycle_camera",
+    "toggle_camera_angle",
     "toggle_panels",
     "toggle_help",
     "screenshot",

@@ -33,13 +33,13 @@ void Viewer::run(const ViewerCommand& command, double t_s) {
   } else if (const auto* c = std::get_if<RunAction>(&command)) {
     perform(c->action, t_s);
   } else if (const auto* c = std::get_if<ChangeSettings>(&command)) {
-    SettingValues values{trackball_.settings(), settings_.interactive_frames};
+    SettingValues values = setting_values();
     apply(c->change, values);
     // A script's parser checked the values; a command built in code with bad ones is ignored, not asserted.
     if (!validate(values.trackball)) return;
-    settings_.interactive_frames = values.interactive_frames;
     if (c->change.names("radius_fraction")) settings_.ball_follows_model = false;
-    if (c->change.fields & trackball_setting_bits()) trackball_.set_settings(values.trackball);
+    if (!(c->change.fields & trackball_setting_bits())) values.trackball = trackball_.settings();
+    take_setting_values(values);
   }
   dirty_ = true;
 }

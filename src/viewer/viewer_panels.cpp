@@ -247,8 +247,9 @@ void panel_commands(Viewer& viewer, const PanelContext& context, const PanelOutp
   Trackball& tb = viewer.trackball();
   ViewerSettings& settings = viewer.settings();
   // The Model panel's checkbox edits the viewer's settings in place: put it back and ask for it.
-  const SettingValues now{tb.settings(), interactive_frames_before};
-  SettingValues asked{out.trackball_changed ? context.trackball : tb.settings(), settings.interactive_frames};
+  const SettingValues now{tb.settings(), interactive_frames_before, settings.camera_angle};
+  SettingValues asked{out.trackball_changed ? context.trackball : tb.settings(), settings.interactive_frames,
+                      out.camera_angle.value_or(settings.camera_angle)};
   settings.interactive_frames = interactive_frames_before;
   SettingsChange change = change_between(now, asked);
   // While the ball follows the model the viewer sets its radius every frame; a panel's copy of it is stale.
@@ -296,7 +297,7 @@ void apply_panel_output(Viewer& viewer, PanelOutput& out) {
   viewer.ghosts().swap(out.ghosts);  // swap, not move: both buffers stay allocated for the next frames
   viewer.rings().swap(out.rings);
   viewer.set_hide_model(out.hide_model);
-  viewer.set_view_tilt(panel_view_tilt(out));
+  viewer.set_view_tilt(panel_view_tilt(out, viewer.settings().camera_angle));
   viewer.set_model_frame(out.model_frame);
   if (out.animating) viewer.request_animation_frame();
   if (scene_changed) viewer.mark_dirty();

@@ -174,7 +174,7 @@ TEST(Cli, ReplayWritesStateJson) {
       f);
   std::fclose(f);
   CommandRun r = run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " --script " + script + " --state-out " + state +
-                     " -o " + png);
+                     " -o " + png + " --camera-angle straight-on");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   FILE* s = std::fopen(state.c_str(), "r");
   ASSERT_TRUE(s);
@@ -185,11 +185,19 @@ TEST(Cli, ReplayWritesStateJson) {
   std::fclose(s);
   Expected<JsonValue> json = parse_json(text);
   ASSERT_TRUE(json.has_value()) << json.error().message;
-  // A drag to the right turns the model about +y: the quaternion's y component is the large one.
+  // Seen straight on, a drag to the right turns the model about +y: the quaternion's y component is the
+  // large one, and the camera is the world's.
   const JsonValue* q = json->find("orientation")->find("quat_wxyz");
   ASSERT_TRUE(q && q->array.size() == 4);
   EXPECT_GT(q->array[2].number, 0.05);
   EXPECT_NEAR(q->array[1].number, 0.0, 1e-9);
+  const JsonValue* camera = json->find("camera_rotation");
+  ASSERT_TRUE(camera && camera->array.size() == 4);
+  EXPECT_EQ(camera->array[0].number, 1.0);
+  CommandRun typo = run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " -o " + png + " --camera-angle side");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.out.find("--camera-angle takes three-quarter or straight-on, got 'side'"), std::string::npos)
+      << typo.out;
 
   CommandRun bad = run("render " + std::string(QUATVIEW_BUNDLED_MODEL) + " --script /nonexistent.jsonl -o " + png);
   EXPECT_EQ(bad.exit_code, 2);

@@ -55,8 +55,9 @@ def replay(quatview, model, size, events, t_end, work, name):
     """The orientation (w, x, y, z) and spinning flag `quatview render --script` reports for the drag."""
     lines = [{"t": 0, "event": "size", "width": size[0], "height": size[1]},
              # The viewer fits the ball to the model; the library's default ball is 0.8 of half the
-             # shorter side, centred: naming radius_fraction switches the fit off.
-             {"t": 0, "event": "set", "radius_fraction": 0.8}]
+             # shorter side, centred: naming radius_fraction switches the fit off. The library's camera is
+             # the identity (looking down -z): the viewer's straight-on angle, not its three-quarter default.
+             {"t": 0, "event": "set", "radius_fraction": 0.8, "camera_angle": "straight-on"}]
     lines += [{"t": t, "event": kind, "x": x, "y": y} for kind, x, y, t in events]
     if t_end > events[-1][3]:
         lines.append({"t": t_end, "event": "frame"})

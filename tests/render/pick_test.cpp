@@ -42,9 +42,11 @@ class Pick : public ::testing::Test {
 };
 
 TEST_F(Pick, AnArmedBasisPickHandsThePanelTheSurfacePointAndMovesNothingElse) {
+  viewer_.set_camera_angle(CameraAngle::straight_on);
+  viewer_.frame(0.5, kSize, kSize);
   glm::vec3 pivot = viewer_.pivot(), axis_point = viewer_.settings().axis_demo.point;
   viewer_.settings().basis_pick.pick_point = true;
-  viewer_.handle(press(1.0, 100.0f, 75.0f));  // the nose, facing the camera at the identity
+  viewer_.handle(press(1.0, 100.0f, 75.0f));  // the nose, facing the camera straight on at the identity
   viewer_.frame(1.0, kSize, kSize);
   ASSERT_TRUE(viewer_.settings().basis_pick.picked_world.has_value());
   glm::vec3 p = *viewer_.settings().basis_pick.picked_world;
@@ -56,6 +58,20 @@ TEST_F(Pick, AnArmedBasisPickHandsThePanelTheSurfacePointAndMovesNothingElse) {
   EXPECT_EQ(viewer_.pivot(), pivot);
   EXPECT_EQ(viewer_.settings().axis_demo.point, axis_point);
   EXPECT_FALSE(viewer_.trackball().dragging());
+}
+
+TEST_F(Pick, FromTheThreeQuarterViewThePickedPointLiesUnderThePointer) {
+  viewer_.settings().basis_pick.pick_point = true;
+  viewer_.handle(press(1.0, 90.0f, 80.0f));
+  viewer_.frame(1.0, kSize, kSize);
+  ASSERT_TRUE(viewer_.settings().basis_pick.picked_world.has_value());
+  const glm::vec3 p = *viewer_.settings().basis_pick.picked_world;
+  // Projected by the camera that drew it, the point lands on the pixel clicked (window units = pixels here).
+  const CameraView& cam = viewer_.camera_view();
+  const glm::vec4 clip = cam.projection * cam.view * glm::vec4(p, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  EXPECT_NEAR((ndc.x * 0.5f + 0.5f) * kSize.x, 90.0f, 1.0f);
+  EXPECT_NEAR((0.5f - ndc.y * 0.5f) * kSize.y, 80.0f, 1.0f);
 }
 
 TEST_F(Pick, TheBackgroundPicksNothing) {

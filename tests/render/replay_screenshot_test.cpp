@@ -1,8 +1,10 @@
 // Event-script replays (`quatview render MODEL --script S.jsonl --state-out STATE.json`) of the bundled
 // aircraft against goldens, and what STATE.json says about them.
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include "hosts/headless_render.h"
 #include "json/json_parse.h"
@@ -45,8 +47,15 @@ TEST(ScreenshotReplay, ArcballFlickKeepsSpinning) {
   EXPECT_TRUE(state.find("spinning")->boolean);
   const JsonValue* axis = state.find("spin")->find("axis");
   ASSERT_TRUE(axis && axis->array.size() == 3);
-  // A horizontal flick spins about the vertical axis.
-  EXPECT_NEAR(std::abs(axis->array[1].number), 1.0, 1e-3);
+  // A horizontal flick spins about the screen's vertical: the camera's up in the world (its rotation from
+  // STATE.json applied to +y; 20° from the world's vertical in the default three-quarter view).
+  const JsonValue* c = state.find("camera_rotation");
+  ASSERT_TRUE(c && c->array.size() == 4);
+  const glm::dvec3 up =
+      glm::dquat(c->array[0].number, c->array[1].number, c->array[2].number, c->array[3].number) * glm::dvec3(0, 1, 0);
+  EXPECT_NEAR(up.y, std::cos(20.0 * M_PI / 180.0), 1e-6);
+  const glm::dvec3 a(axis->array[0].number, axis->array[1].number, axis->array[2].number);
+  EXPECT_NEAR(std::abs(glm::dot(a, up)), 1.0, 1e-3);
 }
 
 TEST(ScreenshotReplay, ShiftConstrainsTheDragToOneAxis) { replay("shift_constrained", "replay_shift_constrained"); }

@@ -57,6 +57,8 @@ TEST(ScriptReplay, EqualsCallingTheTrackballDirectly) {
   s.spin_half_life_s = 0.0f;
   direct.set_settings(s);
   direct.set_viewport({800, 600});
+  // The viewer's camera looks from its default angle: the trackball's axes are that camera's.
+  direct.set_camera_rotation(glm::conjugate(camera_angle_tilt(SettingValues{}.camera_angle)));
   direct.press({400, 300}, {}, 0.0);
   direct.move({410, 300}, 0.016);
   direct.move({420, 300}, 0.032);
@@ -235,7 +237,17 @@ TEST(TrackballStateJson, ReportsTheReplayedState) {
   const JsonValue& spin = member(state, "spin");
   EXPECT_GT(member(spin, "speed_rad_s").number, 0.1);
   EXPECT_NEAR(member(spin, "speed_deg_s").number, member(spin, "speed_rad_s").number * 180 / M_PI, 1e-9);
-  EXPECT_NEAR(member(spin, "axis").array[1].number, 1.0, 1e-5);  // a rightward flick spins about +y
+  // A rightward flick spins about the camera's up: +y of camera_rotation, the three-quarter camera's by hand
+  // (R_y(30°) R_x(−20°) (0, 1, 0)).
+  const std::vector<JsonValue>& c = member(state, "camera_rotation").array;
+  ASSERT_EQ(c.size(), 4u);
+  const glm::dvec3 camera_up = glm::dquat(c[0].number, c[1].number, c[2].number, c[3].number) * glm::dvec3(0, 1, 0);
+  const double d20 = 20 * M_PI / 180, d30 = 30 * M_PI / 180;
+  EXPECT_LT(glm::length(camera_up -
+                        glm::dvec3(-std::sin(d20) * std::sin(d30), std::cos(d20), -std::sin(d20) * std::cos(d30))),
+            1e-6);
+  const std::vector<JsonValue>& axis = member(spin, "axis").array;
+  EXPECT_LT(glm::length(glm::dvec3(axis[0].number, axis[1].number, axis[2].number) - camera_up), 1e-5);
   EXPECT_EQ(member(state, "undo_depth").number, 1.0);
 }
 

@@ -68,9 +68,10 @@ TEST(TurntableScript, AReplayedDragNeverRollsAndTStandsTheModelUp) {
                             "{\"t\":0.1,\"event\":\"move\",\"x\":520,\"y\":420}\n"
                             "{\"t\":0.2,\"event\":\"release\",\"x\":520,\"y\":420}\n"),
                       viewer, {0, 0});
-  glm::vec3 up = viewer.trackball().orientation() * glm::vec3(0, 1, 0);
+  // No roll as the camera sees it: the model's up has no screen-x (camera coordinates: the tilt applied).
+  glm::vec3 up = viewer.view_tilt() * (viewer.trackball().orientation() * glm::vec3(0, 1, 0));
   EXPECT_LT(std::fabs(up.x), 1e-5f);
-  EXPECT_GT(std::fabs(up.z), 0.3f);  // it did tip towards the viewer
+  EXPECT_GT(up.z, std::sin(glm::radians(20.0f)) + 0.2f);  // it tipped towards the viewer, beyond the camera's 20°
   replay_event_script(parse("{\"t\":0,\"event\":\"set\",\"variant\":\"absolute\",\"snap_duration_s\":0}\n"
                             "{\"t\":0,\"event\":\"press\",\"x\":600,\"y\":300}\n"
                             "{\"t\":0.1,\"event\":\"move\",\"x\":600,\"y\":150}\n"
@@ -78,7 +79,7 @@ TEST(TurntableScript, AReplayedDragNeverRollsAndTStandsTheModelUp) {
                             "{\"t\":0.3,\"event\":\"key\",\"key\":\"t\"}\n"
                             "{\"t\":1,\"event\":\"frame\"}\n"),
                       viewer, {0, 0});
-  up = viewer.trackball().orientation() * glm::vec3(0, 1, 0);
+  up = viewer.view_tilt() * (viewer.trackball().orientation() * glm::vec3(0, 1, 0));
   EXPECT_LT(std::fabs(up.x), 1e-5f);
   EXPECT_EQ(viewer.trackball().undo_depth(), 3u);
 }

@@ -302,8 +302,8 @@ TEST_F(PanelsFrame, TheEulerPanelShowsTheModelInTheLecturesFrameWithZUp) {
   out = frame();
   EXPECT_EQ(out.model_frame, lecture_from_model());
   EXPECT_TRUE(out.lecture_view);
-  EXPECT_GT((panel_view_tilt(out) * glm::vec3(0, 0, 1)).y, 0.9f);  // the lecture's up is up on the screen
-  EXPECT_FALSE(out.orientation.has_value());                       // showing changes no orientation
+  EXPECT_GT((panel_view_tilt(out, CameraAngle::straight_on) * glm::vec3(0, 0, 1)).y, 0.9f);  // the lecture's up is up
+  EXPECT_FALSE(out.orientation.has_value());  // showing changes no orientation
   state_.gimbal.lecture_frame = false;
   out = frame();
   EXPECT_EQ(out.model_frame, glm::quat(1, 0, 0, 0));

@@ -284,7 +284,13 @@ TEST_F(ViewerTest, EveryKeyInTheTableActs) {
         EXPECT_LT(degrees_between(now, glm::angleAxis(glm::radians(40.0f), glm::vec3(0, 0, 1))), 1e-4f);
         break;
       case A::snap_canonical: EXPECT_EQ(now, glm::quat(1, 0, 0, 0)); break;  // 40 deg about z snaps back
-      case A::upright: EXPECT_LT(degrees_between(now, glm::quat(1, 0, 0, 0)), 1e-3f); break;  // 40 deg roll undone
+      case A::upright: {
+        // The roll undone as the camera sees it: the model's up in the camera's vertical plane (no screen-x).
+        const glm::vec3 up_seen = v.view_tilt() * (now * glm::vec3(0, 1, 0));
+        EXPECT_NEAR(up_seen.x, 0.0f, 1e-5f);
+        EXPECT_GT(up_seen.y, 0.9f);
+        break;
+      }
       case A::view_front: EXPECT_EQ(now, glm::quat(1, 0, 0, 0)); break;
       case A::view_back: EXPECT_NEAR(degrees_between(now, glm::quat(1, 0, 0, 0)), 180.0f, 1e-3f); break;
       case A::view_right:
@@ -304,6 +310,10 @@ TEST_F(ViewerTest, EveryKeyInTheTableActs) {
       case A::toggle_overlay: EXPECT_NE(v.settings().show_overlay, view_before.show_overlay); break;
       case A::cycle_camera: EXPECT_EQ(v.camera_state().file_camera, -1); break;  // the aircraft has none
       case A::toggle_shading: EXPECT_NE(v.settings().shading, view_before.shading); break;
+      case A::toggle_camera_angle:
+        EXPECT_NE(v.settings().camera_angle, view_before.camera_angle);
+        EXPECT_EQ(now, start);  // the camera turns, not the model
+        break;
       case A::toggle_panels: EXPECT_NE(v.settings().show_panels, view_before.show_panels); break;
       case A::toggle_help: EXPECT_NE(v.settings().show_help, view_before.show_help); break;
       case A::screenshot: EXPECT_TRUE(requests.screenshot && requests.screenshot_with_panels); break;
@@ -316,6 +326,34 @@ TEST_F(ViewerTest, EveryKeyInTheTableActs) {
     checked.insert(b.action);
   }
   EXPECT_EQ(checked.size(), static_cast<std::size_t>(ViewerAction::zoom_out) + 1) << "an action without a key";
+}
+
+TEST(ViewerCameraAngle, TheViewerStartsAtTheSettingsTablesDefaultAngle) {
+  // Two places hold the viewer's defaults (the settings table's values and ViewerSettings): they agree.
+  EXPECT_EQ(SettingValues{}.camera_angle, ViewerSettings{}.camera_angle);
+  EXPECT_EQ(SettingValues{}.interactive_frames, ViewerSettings{}.interactive_frames);
+  Viewer v;
+  EXPECT_EQ(v.settings().camera_angle, CameraAngle::three_quarter);
+  EXPECT_EQ(v.view_tilt(), camera_angle_tilt(CameraAngle::three_quarter));
+  EXPECT_EQ(v.trackball().orientation(), glm::quat(1, 0, 0, 0));  // the identity stays the identity
+}
+
+TEST_F(ViewerTest, VAndTheSettingTurnTheCameraAndTheTrackballsAxesWithIt) {
+  handle(key("v", 0.1));
+  EXPECT_EQ(viewer.settings().camera_angle, CameraAngle::straight_on);
+  EXPECT_EQ(viewer.view_tilt(), glm::quat(1, 0, 0, 0));
+  viewer.advance(0.2);
+  EXPECT_EQ(viewer.trackball().camera_rotation(), glm::quat(1, 0, 0, 0));
+  EXPECT_NE(viewer.flash().find("view: straight-on"), std::string::npos) << viewer.flash();
+  // The same through a "set" line's command.
+  SettingsChange change;
+  change.values.camera_angle = CameraAngle::three_quarter;
+  change.fields = setting_bit("camera_angle");
+  viewer.run(ChangeSettings{change}, 0.3);
+  viewer.advance(0.4);
+  EXPECT_EQ(viewer.view_tilt(), camera_angle_tilt(CameraAngle::three_quarter));
+  EXPECT_EQ(viewer.trackball().camera_rotation(), glm::conjugate(camera_angle_tilt(CameraAngle::three_quarter)));
+  EXPECT_EQ(q(), glm::quat(1, 0, 0, 0));
 }
 
 TEST_F(ViewerTest, TheWheelZoomsAndARightDragPans) {
@@ -411,7 +449,8 @@ TEST_F(ViewerTest, TheLastDragIsKeptForTheLab) {
   EXPECT_LT(degrees_between(d.start, after_first), 1e-5f);
   drag(0, 0, 0);  // a click is no drag: the record stays
   EXPECT_EQ(viewer.last_drag()->path.points.size(), 10u);
-  const LabResult r = run_trackball_lab(d.path, d.radius_fraction, d.start);
+  EXPECT_EQ(d.camera_rotation, glm::conjugate(camera_angle_tilt(CameraAngle::three_quarter)));
+  const LabResult r = run_trackball_lab(d.path, d.radius_fraction, d.start, d.camera_rotation);
   const TrackballSettings& s = viewer.trackball().settings();
   for (const LabMeasures& m : r.variants) {
     if (m.variant.settings.surface == s.surface && m.variant.settings.angle == s.angle &&

@@ -1,15 +1,18 @@
-// The real window: quatview under Xvfb, driven by xdotool. Without a drag the bundled aircraft faces the
-// camera nose-on (the magenta nose cone at the centre); dragging right from the centre turns the front of the
-// object to the right (positive rotation about the view's +y), so the nose's magenta moves right.
+// The real window: quatview under Xvfb, driven by xdotool. It opens on the three-quarter view (the camera
+// 20° above and 30° to the right, the model at the identity) and V looks straight on; dragging right from the
+// centre turns the front of the object to the right (about the view's vertical), so the nose's magenta
+// moves right.
 // Also: the release keeps the last move's position, Esc never quits, Ctrl+Q does (exit 0), a recording
 // replays headless to the same orientation, and with no display the window fails naming `quatview render`.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "json/json_parse.h"
 #include "window_run.h"
@@ -48,12 +51,50 @@ TEST(Window, OpensShowsTheModelAndADragRightTurnsTheNoseRight) {
   MagentaBlob before = magenta_pixels(still.picture), after = magenta_pixels(dragged.picture);
   ASSERT_GT(before.pixels, 500) << "the model is not visible in the window";
   ASSERT_GT(after.pixels, 500);
-  // Nose-on, the magenta is centred (the magenta port wing on the right balances the nose).
   EXPECT_GT(after.mean_x, before.mean_x + 20.0)
       << "magenta centroid moved from x=" << before.mean_x << " to x=" << after.mean_x;
   EXPECT_LT(degrees_between(still.orientation, glm::dquat(1, 0, 0, 0)), 1e-9);
   EXPECT_NE(still.notes.find(std::string("title: quatview - ") + QUATVIEW_BUNDLED_MODEL), std::string::npos)
       << "the title names the model: " << still.notes;
+}
+
+// The camera's angle in STATE.json: [w, x, y, z].
+glm::dquat camera_rotation(const WindowRun& run) {
+  const JsonValue* c = run.state ? run.state->find("camera_rotation") : nullptr;
+  if (!c || c->array.size() != 4) return glm::dquat(0, 0, 0, 0);
+  return glm::dquat(c->array[0].number, c->array[1].number, c->array[2].number, c->array[3].number);
+}
+
+TEST(Window, OpensOnTheThreeQuarterViewAndVLooksStraightOnWithTheModelUnturned) {
+  WindowRun opened = run_window("window_three_quarter", "still");
+  setenv("QUATVIEW_KEYS", "v", 1);
+  WindowRun straight = run_window("window_straight_on", "keys");
+  unsetenv("QUATVIEW_KEYS");
+  // The camera's up and eye in the world, by hand: 20° up, 30° towards +x.
+  const double d20 = 20 * M_PI / 180, d30 = 30 * M_PI / 180;
+  const glm::dvec3 eye = camera_rotation(opened) * glm::dvec3(0, 0, 1);
+  EXPECT_LT(glm::length(eye - glm::dvec3(std::cos(d20) * std::sin(d30), std::sin(d20), std::cos(d20) * std::cos(d30))),
+            1e-6);
+  EXPECT_LT(degrees_between(camera_rotation(straight), glm::dquat(1, 0, 0, 0)), 1e-9);
+  EXPECT_LT(degrees_between(opened.orientation, glm::dquat(1, 0, 0, 0)), 1e-9);  // the camera turned, not the model
+  EXPECT_LT(degrees_between(straight.orientation, glm::dquat(1, 0, 0, 0)), 1e-9);
+  // Straight on, the nose and the port wing balance about the view's middle; from the three-quarter view the
+  // nose cone sits lower left of it and the wing nearer, to the right.
+  const MagentaBlob three_quarter = magenta_pixels(opened.picture), front = magenta_pixels(straight.picture);
+  ASSERT_GT(three_quarter.pixels, 500);
+  ASSERT_GT(front.pixels, 500);
+  EXPECT_GT(std::fabs(three_quarter.mean_x - front.mean_x), 10.0) << three_quarter.mean_x << " vs " << front.mean_x;
+  // The recording (its V key) replays headless to the same camera.
+  const std::string replay_state = straight.dir + "/replay_state.json";
+  const std::string command = std::string(QUATVIEW_BINARY) + " render " + QUATVIEW_BUNDLED_MODEL + " --script " +
+                              straight.dir + "/record.jsonl --state-out " + replay_state + " -o " + straight.dir +
+                              "/replay.png";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const Expected<JsonValue> replay = parse_json(read_text(replay_state));
+  ASSERT_TRUE(replay.has_value()) << replay_state;
+  const JsonValue* c = replay->find("camera_rotation");
+  ASSERT_TRUE(c && c->array.size() == 4);
+  EXPECT_EQ(c->array[0].number, 1.0) << read_text(straight.dir + "/record.jsonl");
 }
 
 // The release keeps the last move's position: moving the pointer away right after releasing changes

@@ -83,12 +83,12 @@ TEST(WindowFields, AfterSnapTheFieldsShowTheSnappedOrientation) {
 
 // The window opens with the Interpolation panel open on strips over t (a prepared imgui.ini): the model
 // is hidden behind the strips. A click on the panel's title closes it: the comparison ends, the model is
-// back nose-on at the view's centre and the settings file keeps the comparison off.
+// back at the view's centre (seen straight on: nose-on) and the settings file keeps the comparison off.
 TEST(WindowFields, ClosingTheInterpolationPanelEndsItsComparison) {
   const PreparedConfig config("fields_close_interpolation");
   std::ofstream(config.settings_file()) << "[Window][Interpolation]\nCollapsed=0\n\n[quatview][Panels]\ncompare=2\n";
   // 1280x800: the right column's second title, under Euler gimbals.
-  const WindowRun run = run_window("fields_close_interpolation", "click", 1000, 40);
+  const WindowRun run = run_window("fields_close_interpolation", "click", 1000, 40, "--camera-angle straight-on");
   ASSERT_EQ(run.picture.width, 1280);
   const std::string ini = read_text(config.settings_file());
   EXPECT_NE(ini.find("\ncompare=0"), std::string::npos) << ini;

@@ -94,13 +94,13 @@ TEST(WindowFiles, ScreenshotsNeverShareANameAndF9KeepsTheRecordingOfRecord) {
 TEST(WindowFiles, AFolderTypedInTheModelPanelIsWhereScreenshotsGoAndIsKept) {
   const PreparedConfig config("files_folder");
   {
-    // The Model panel open (its field is then at (1100, 453) in the 1280x800 window).
+    // The Model panel open (its field is then at (1100, 485) in the 1280x800 window).
     std::FILE* ini = std::fopen(config.settings_file().c_str(), "w");
     ASSERT_NE(ini, nullptr);
     std::fputs("[Window][Model]\nCollapsed=0\n", ini);
     std::fclose(ini);
   }
-  const WindowRun run = run_window("files_folder", "output_folder", 1100, 453);
+  const WindowRun run = run_window("files_folder", "output_folder", 1100, 485);
   EXPECT_EQ(run.exit_code, 0);
   const std::set<std::string> names = files_in(run.dir + "/chosen");
   ASSERT_EQ(names.size(), 1u) << read_text(run.dir + "/stderr");
