@@ -165,7 +165,10 @@ class FrameScene {
     gpu_.upload(mesh_);
     qv::MeshData copy = mesh_;
     viewer_.set_builds_levels(quality && levels);
-    viewer_.set_model(std::move(copy), "sphere.glb");
+    // The loader's summary as for the sphere's file: with none, the viewer would say "nothing to draw".
+    qv::ModelSummary summary;
+    summary.triangle_count = mesh_.indices.size() / 3;
+    viewer_.set_model(std::move(copy), "sphere.glb", {}, summary);
     viewer_.set_still_samples(still_samples);
     if (quality) {
       viewer_.wait_for_levels();
