@@ -23,7 +23,7 @@ const ArgumentSpec& window_arguments() {
        {"--state-out", "", 1, "STATE.json", "write the final state at exit, as `quatview render --state-out` does"},
        {"--content-scale", "", 1, "S", "text and panels at content scale 1 or 2 (default: the monitor's)"},
        {"--interactive-frames", "", 1, "on|off",
-        "lighter frames while the model moves, the full picture 0.1 s after it rests (default on;\n"
+        "lighter frames while the model moves, the full picture 0.05 s after it rests (default on;\n"
         "off: every frame is the full picture)"},
        camera_angle_option_spec(),
        {"--exit-after", "", 1, "SECONDS", ""},

@@ -134,7 +134,7 @@ const std::vector<SettingField> kFields = {
         "the last 50 ms and moves the ball's rim at least 60 px/s"),
     flag<&SettingValues::interactive_frames>(
         "interactive_frames",
-        "the viewer's, not the trackball's: lighter frames while the model moves, the full picture 0.1 s after it "
+        "the viewer's, not the trackball's: lighter frames while the model moves, the full picture 0.05 s after it "
         "rests ([viewer.md](viewer.md#interactive-and-still-frames)); the window records it when the Model panel's "
         "checkbox changes, a replay keeps it (a headless picture is always the still frame unless `render --frame "
         "interactive`); not in STATE.json's `settings`"),

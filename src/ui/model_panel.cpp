@@ -42,7 +42,7 @@ void draw_model_panel(const PanelContext& context, ModelPanelState& s, PanelOutp
     ImGui::SetTooltip(
         "While the model moves: a simplified mesh, no multisampling, then fewer pixels,\n"
         "as much as this machine needs for 60 frames a second.\n"
-        "The full picture comes back 0.1 s after the motion stops.");
+        "The full picture comes back 0.05 s after the motion stops.");
   if (m.levels_pending) {
     ImGui::TextDisabled("simplifying the mesh for interaction ...");
   } else if (!m.level_triangles.empty()) {

@@ -142,8 +142,10 @@ class Viewer {
   // framebuffer instead of through the scene layer. On by default.
   void set_scene_layers(bool on) { composition_.set_layers(on); }
   InteractiveQuality& interactive_quality() { return interactive_quality_; }
-  // How long the picture must rest before the still frame replaces the interactive one.
-  static constexpr double kStillDelayS = 0.1;
+  // How long the picture must rest before the still frame replaces the interactive one. Short, because a
+  // still frame drawn in pieces is abandoned at the next input for the cost of one piece (~6 ms): 0.1 s
+  // made the first full picture after a pause 50 ms later at every size (docs/performance.md).
+  static constexpr double kStillDelayS = 0.05;
   // Something moves: a drag or pan whose last change is younger than kStillDelayS, a wheel zoom as
   // young, a spin, a snap, an animation.
   bool in_motion(double t_s) const;
