@@ -63,7 +63,8 @@ WindowSession::WindowSession(const WindowOptions& options, GlfwWindow& window, I
 double WindowSession::wait_timeout_s() const {
   // Idle: sleep in the event wait until input arrives (no redraw, no CPU); the timeout lets a status
   // message expire and --exit-after fire.
-  if (viewer_.needs_redraw() || ui_involved_ || trailing_frame_ || viewer_.still_in_progress()) return 0.0;
+  if (viewer_.needs_redraw() || ui_involved_ || trailing_frame_ || viewer_.still_in_progress() || layers_wanted_)
+    return 0.0;
   // Held still mid-drag: wake when the still frame falls due.
   const double now = window_.time_s();
   if (viewer_.still_frame_due(now)) return 0.0;
@@ -127,10 +128,22 @@ void WindowSession::run_panels() {
 }
 
 void WindowSession::draw_still_pieces() {
-  if (viewer_.still_in_progress()) viewer_.draw_still_pieces(FrameComposition::kPieceTargetMs);
+  if (viewer_.still_in_progress()) {
+    viewer_.draw_still_pieces(FrameComposition::kPieceTargetMs);
+  } else if (layers_wanted_) {
+    layers_wanted_ = viewer_.prepare_layers(prepared_for_);  // one layer per idle turn
+  }
 }
 
-void WindowSession::draw_view() { viewer_.draw(window_.framebuffer_size()); }
+void WindowSession::draw_view() {
+  const glm::ivec2 fb_size = window_.framebuffer_size();
+  viewer_.draw(fb_size);
+  // A new size (the first frame, a resize): the layers a drag will draw into are prepared while idle.
+  if (fb_size != prepared_for_) {
+    prepared_for_ = fb_size;
+    layers_wanted_ = true;
+  }
+}
 
 void WindowSession::after_view() {
   requests_ = viewer_.take_requests();

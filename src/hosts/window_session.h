@@ -103,6 +103,8 @@ class WindowSession {
   int settle_frames_ = 4;
   bool input_this_turn_ = false;  // an event was handled since the last frame
   bool trailing_frame_ = false;   // draw one more frame after a frame that handled input (window_session.cpp)
+  bool layers_wanted_ = false;    // scene layers to prepare while idle (Viewer::prepare_layers) ...
+  glm::ivec2 prepared_for_{0};    // ... for this framebuffer size
   double frame_start_s_ = 0.0;
   double first_event_s_ = -1.0;      // the first event this frame handles (< 0: none yet)
   double last_input_s_ = -1.0;       // the last pointer, wheel or key event

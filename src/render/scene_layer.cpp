@@ -45,6 +45,7 @@ void SceneLayer::allocate(glm::ivec2 size, int samples) {
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   size_ = size;
   samples_ = samples;
+  ++allocations_;
 }
 
 void SceneLayer::begin(glm::ivec2 size, int samples) {
@@ -53,6 +54,15 @@ void SceneLayer::begin(glm::ivec2 size, int samples) {
   samples = samples > 1 ? samples : 0;
   if (size != size_ || samples != samples_ || !layer_fbo_) allocate(size, samples);
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_.get() : layer_fbo_.get());
+  valid_ = false;
+}
+
+void SceneLayer::prepare(glm::ivec2 size, int samples) {
+  begin(size, samples);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  end();
   valid_ = false;
 }
 

@@ -29,9 +29,14 @@ class SceneLayer {
   void present(glm::ivec2 output_size, const PixelRect& region) const;
   bool valid() const { return valid_; }
   glm::ivec2 size() const { return size_; }
+  long long allocations() const { return allocations_; }  // how often its buffers were (re)allocated
   int samples() const { return samples_; }
   // Drops the contents (a new context state, a resize): the next frame must draw the scene.
   void invalidate() { valid_ = false; }
+  // Allocates the buffers for `size` and `samples` and writes them once (cleared, resolved), holding no
+  // picture: llvmpipe takes fresh memory's page faults at the first write, 46–104 ms a layer at 1280×720
+  // on a 2-core AMD EPYC, so a host pays them while idle instead of in the first frame of a drag.
+  void prepare(glm::ivec2 size, int samples);
 
  private:
   void allocate(glm::ivec2 size, int samples);
@@ -45,6 +50,7 @@ class SceneLayer {
   int previous_draw_fbo_ = 0;
   int previous_read_fbo_ = 0;
   bool valid_ = false;
+  long long allocations_ = 0;
 };
 
 }  // namespace qv

@@ -26,15 +26,48 @@ bool FrameComposition::draws_direct(const SceneDrawParams& params) const {
 
 int FrameComposition::pick_layer(glm::ivec2 size, int samples, int avoid) const {
   samples = samples > 1 ? samples : 0;
-  int unused = -1, other = -1;
+  int unused = -1, other = -1, alike = -1;
   for (int i = 0; i < kLayers; ++i) {
     if (i == avoid || (pending_ && i == still_target_)) continue;
     const SceneLayer& l = scene_layers_[i];
     if (l.size() == size && l.samples() == samples) return i;
     if (l.size() == glm::ivec2(0) && unused < 0) unused = i;
     if (other < 0) other = i;
+    // Else the smallest layer with these samples: an interactive frame at a new scale takes the old
+    // scale's layer, not the draft's or a still frame's, which the next still frame would reallocate.
+    const auto area = [](glm::ivec2 s) { return static_cast<long long>(s.x) * s.y; };
+    if (l.samples() == samples && (alike < 0 || area(l.size()) < area(scene_layers_[alike].size()))) alike = i;
   }
-  return unused >= 0 ? unused : other;
+  return unused >= 0 ? unused : alike >= 0 ? alike : other;
+}
+
+bool FrameComposition::prepare_layer(const std::vector<LayerShape>& wanted) {
+  bool taken[kLayers] = {};
+  const LayerShape* missing = nullptr;
+  for (const LayerShape& w : wanted) {
+    const int samples = w.samples > 1 ? w.samples : 0;
+    int found = -1;
+    for (int i = 0; i < kLayers && found < 0; ++i)
+      if (!taken[i] && scene_layers_[i].size() == w.size && scene_layers_[i].samples() == samples) found = i;
+    if (found >= 0) {
+      taken[found] = true;
+    } else if (!missing) {
+      missing = &w;
+    }
+  }
+  if (!missing) return false;
+  for (int i = 0; i < kLayers; ++i) {
+    if (taken[i] || (i == front_ && scene_layers_[i].valid()) || (pending_ && i == still_target_)) continue;
+    scene_layers_[i].prepare(missing->size, missing->samples);
+    return true;
+  }
+  return false;
+}
+
+long long FrameComposition::layer_allocations() const {
+  long long n = 0;
+  for (const SceneLayer& l : scene_layers_) n += l.allocations();
+  return n;
 }
 
 SceneLayer& FrameComposition::layer_to_draw(glm::ivec2 size, int samples) {

@@ -94,6 +94,17 @@ class FrameComposition {
   bool shown_draft() const { return shown_draft_; }
   bool shown_reduced() const { return shown_reduced_; }
 
+  // --- Layers made ready while idle ---
+  struct LayerShape {
+    glm::ivec2 size{0};
+    int samples = 0;  // 0 or > 1
+  };
+  // Prepares (SceneLayer::prepare) one shape of `wanted` that no layer has yet, in a layer that has none
+  // of them and is neither shown nor the still frame's in progress: a drag then finds every layer it
+  // draws into allocated. False when every wanted shape is there, or no layer is free for it.
+  bool prepare_layer(const std::vector<LayerShape>& wanted);
+  long long layer_allocations() const;  // over every layer, since the start
+
  private:
   // A layer of `size` and `samples` (0 or > 1) that is neither `avoid` nor the still frame's in progress.
   int pick_layer(glm::ivec2 size, int samples, int avoid) const;

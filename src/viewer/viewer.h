@@ -166,6 +166,11 @@ class Viewer {
   // Draws pieces of the still frame in progress until budget_ms have passed (at least one); when it is
   // complete the picture is stale and the next frame shows it. during_frame: inside draw().
   void draw_still_pieces(double budget_ms, bool during_frame = false);
+  // While the window is idle: prepares one of the scene layers a drag at framebuffer_size draws into —
+  // the still frame's two (multisampled), the draft and the interactive frame at its present scale —
+  // so that their first use in a drag allocates nothing (FrameComposition::prepare_layer). False when
+  // they are all there; the host calls again while it returns true, one layer per idle turn.
+  bool prepare_layers(glm::ivec2 framebuffer_size);
   FrameComposition& frame_composition() { return composition_; }
   const FrameComposition& frame_composition() const { return composition_; }
   // When the still frame falls due if nothing happens before (< 0: it does not wait on time).

@@ -65,6 +65,21 @@ void Viewer::draw_scene_content(const IndexRange& range) {
   line_renderer_.draw(s.overlay_lines, s.overlay_to_clip, false, s.overlay_width_px);
 }
 
+bool Viewer::prepare_layers(glm::ivec2 framebuffer_size) {
+  if (!gl_ready_ || framebuffer_size.x <= 0 || framebuffer_size.y <= 0 || composition_.still_pending()) return false;
+  const FrameQuality moving = interactive_quality_.interactive();
+  // The interactive layer's size as compute_scene_params() makes it.
+  const glm::ivec2 reduced =
+      moving.scale < 1.0f ? glm::max(glm::ivec2(glm::ceil(glm::vec2(framebuffer_size) * moving.scale)), glm::ivec2(1))
+                          : framebuffer_size;
+  using Shape = FrameComposition::LayerShape;
+  const std::vector<Shape> wanted = {{framebuffer_size, still_samples_},
+                                     {framebuffer_size, still_samples_},
+                                     {framebuffer_size, 0},
+                                     {reduced, moving.samples}};
+  return composition_.prepare_layer(wanted);
+}
+
 void Viewer::draw_still_pieces(double budget_ms, bool during_frame) {
   using Clock = std::chrono::steady_clock;
   using Step = FrameComposition::StillStep;

@@ -13,7 +13,9 @@
 //   - the window's still frame drawn in pieces between event polls (through the same Viewer::handle and
 //     frame the window and a replay use): finished, it is the still frame drawn whole, to the bit; until
 //     then the picture before stays on screen, never a partial one; input that changes the picture
-//     abandons it, no piece drawn after. Pieces of a fixed size, one per call: nothing depends on time.
+//     abandons it, no piece drawn after. Pieces of a fixed size, one per call: nothing depends on time;
+//   - the layers prepared while idle (Viewer::prepare_layers) are the ones a drag and its still frame
+//     draw into: the drag allocates none, and preparing changes nothing on screen.
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -348,6 +350,39 @@ TEST_F(FrameLayers, AStillFrameInPiecesIsAbandonedByInputThatChangesThePicture) 
   EXPECT_TRUE(viewer_.scene_drawn());
   EXPECT_NE(pixels(), interactive) << "the drag's next interactive frame";
   EXPECT_FALSE(viewer_.still_in_progress());
+}
+
+TEST_F(FrameLayers, LayersPreparedWhileIdleAreTheOnesADragDrawsInto) {
+  viewer_.set_model(make_uv_sphere(InteractiveQuality::kReduceResolutionFromTriangles), "sphere", {}, {});
+  viewer_.settings().show_panels = false;
+  viewer_.set_still_samples(4);
+  viewer_.set_automatic_quality(true);
+  viewer_.set_still_in_pieces(true);
+  frame(0.0, false);
+  finish_still(0.0);
+  for (int i = 0; i < 4; ++i) viewer_.interactive_quality().report_interactive(100.0);  // a reduced drag
+  const std::vector<std::uint8_t> shown = pixels();
+  int prepared = 0;
+  while (viewer_.prepare_layers(kSize) && prepared < 10) ++prepared;
+  EXPECT_EQ(prepared, 3) << "the still frame's second layer, the draft's and the interactive frame's";
+  EXPECT_FALSE(viewer_.prepare_layers(kSize)) << "all there: nothing more to do";
+  frame(0.5, false);
+  EXPECT_EQ(pixels(), shown) << "preparing changed nothing on screen";
+  const long long allocations = viewer_.frame_composition().layer_allocations();
+  double t = 1.0;
+  viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
+  for (int i = 1; i <= 3; ++i) {
+    viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
+    frame(t, false);
+    ASSERT_TRUE(viewer_.frame_quality().interactive);
+  }
+  t += Viewer::kStillDelayS + 0.05;  // held still: the draft, then the antialiased still frame
+  for (int still = 0; still < 2; ++still) {
+    frame(t, false);
+    finish_still(t += 0.01);
+  }
+  EXPECT_FALSE(viewer_.frame_quality().interactive);
+  EXPECT_EQ(viewer_.frame_composition().layer_allocations(), allocations) << "the drag allocated a layer";
 }
 
 }  // namespace
