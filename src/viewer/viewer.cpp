@@ -271,7 +271,10 @@ glm::quat Viewer::axis_demo_rotation() const {
 void Viewer::update_trackball_geometry(const ScreenRect& viewport) {
   // The trackball works in the viewport's size; its ball is placed in window units.
   trackball_.set_viewport(glm::vec2(viewport.w, viewport.h));
-  trackball_.set_camera_rotation(glm::conjugate(camera_state_.tilt));
+  // Drags turn about the axes of the camera the view is seen through: a file camera's node, else the
+  // framing's, turned by the camera angle's tilt.
+  const CameraSummary* file_camera = active_file_camera();
+  trackball_.set_camera_rotation(file_camera ? glm::quat(file_camera->rotation) : glm::conjugate(camera_state_.tilt));
   const glm::vec2 middle(viewport.x + 0.5f * viewport.w, viewport.y + 0.5f * viewport.h);
   if (settings_.ball_follows_model && has_model()) {
     // The ball sits on the rotation centre's projection (the model centre until a double-click moves it).

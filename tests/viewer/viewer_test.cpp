@@ -419,7 +419,13 @@ TEST(ViewerCameras, CStepsThroughTheFilesPlacedCamerasAndBack) {
   const glm::vec4 origin = viewer.camera_view().view * glm::vec4(0, 0, 0, 1);
   EXPECT_LT(glm::distance(glm::vec3(origin), glm::vec3(0, 0, -40)), 1e-4f);
   EXPECT_EQ(viewer.action_state(ViewerAction::cycle_camera), "camera 2 (orthographic)");
+  // The trackball's camera-space axes are that camera's: its up, world −Z for a camera looking down, is
+  // what a horizontal drag turns about.
+  const glm::quat camera = viewer.trackball().camera_rotation();
+  EXPECT_LT(glm::length(camera * glm::vec3(0, 1, 0) - glm::vec3(0, 0, -1)), 1e-5f);
+  EXPECT_LT(glm::length(camera * glm::vec3(0, 0, 1) - glm::vec3(0, 1, 0)), 1e-5f);  // towards the eye
   press_c(3.0);
+  EXPECT_EQ(viewer.trackball().camera_rotation(), glm::conjugate(viewer.view_tilt()));  // the framing's again
   EXPECT_EQ(viewer.camera_state().file_camera, -1);
   EXPECT_EQ(viewer.camera_view().eye, framing_eye);
   // The trackball still turns the model in front of the file's camera.
