@@ -138,8 +138,10 @@ void WindowSession::draw_still_pieces() {
 void WindowSession::draw_view() {
   const glm::ivec2 fb_size = window_.framebuffer_size();
   viewer_.draw(fb_size);
-  // A new size (the first frame, a resize): the layers a drag will draw into are prepared while idle.
-  if (fb_size != prepared_for_) {
+  // After a frame at rest (the first, one after a resize, a model's first still frame, which sets where
+  // its interactive frames start) the layers the next drag will draw into are checked, and prepared
+  // while idle; a check that finds them all costs nothing.
+  if (!viewer_.frame_quality().interactive) {
     prepared_for_ = fb_size;
     layers_wanted_ = true;
   }
