@@ -99,6 +99,17 @@ class FrameLayers : public ::testing::Test {
     frame(t, false);
     return pieces;
   }
+  // A press at the view's centre and `moves` moves right, a frame after each, every one interactive;
+  // returns the last move's time.
+  double drag_interactive(double t, int moves) {
+    viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
+    for (int i = 1; i <= moves; ++i) {
+      viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
+      frame(t, false);
+      EXPECT_TRUE(viewer_.frame_quality().interactive) << "move " << i;
+    }
+    return t;
+  }
   static constexpr std::size_t kStillPiece = 60;  // indices: 20 triangles, the aircraft in many pieces
   static constexpr glm::ivec2 kSize{480, 360};
   std::unique_ptr<OsmesaContext> context_;
@@ -233,14 +244,8 @@ TEST_F(FrameLayers, AfterUnsampledInteractiveFramesTheStillFrameComesFirstUnsamp
   EXPECT_EQ(viewer_.frame_quality(), viewer_.interactive_quality().still());
   // Slow frames step the drag down past multisampling (each over twice 15 ms: two steps at a time).
   for (int i = 0; i < 4; ++i) viewer_.interactive_quality().report_interactive(100.0);
-  double t = 1.0;
-  viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
-  for (int i = 1; i <= 5; ++i) {
-    viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
-    frame(t, false);
-    ASSERT_TRUE(viewer_.frame_quality().interactive);
-    ASSERT_LT(viewer_.frame_quality().samples, 4);
-  }
+  double t = drag_interactive(1.0, 5);
+  ASSERT_LT(viewer_.frame_quality().samples, 4);
   t += Viewer::kStillDelayS + 0.05;  // held still mid-drag (a release now would fling it into a spin)
   ASSERT_TRUE(viewer_.still_frame_due(t));
   viewer_.advance(t);  // an advance before the frame's own (as a replay does) decides the same
@@ -321,13 +326,7 @@ TEST_F(FrameLayers, AStillFrameInPiecesIsAbandonedByInputThatChangesThePicture) 
   finish_still(0.0);
   // Slow frames step the drag down past multisampling: its frames are interactive ones.
   for (int i = 0; i < 4; ++i) viewer_.interactive_quality().report_interactive(100.0);
-  double t = 1.0;
-  viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
-  for (int i = 1; i <= 3; ++i) {
-    viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
-    frame(t, false);
-    ASSERT_TRUE(viewer_.frame_quality().interactive);
-  }
+  double t = drag_interactive(1.0, 3);
   const std::vector<std::uint8_t> interactive = pixels();
   t += Viewer::kStillDelayS + 0.05;  // held still mid-drag: the still frame is due
   ASSERT_TRUE(viewer_.still_frame_due(t));
@@ -369,13 +368,7 @@ TEST_F(FrameLayers, LayersPreparedWhileIdleAreTheOnesADragDrawsInto) {
   frame(0.5, false);
   EXPECT_EQ(pixels(), shown) << "preparing changed nothing on screen";
   const long long allocations = viewer_.frame_composition().layer_allocations();
-  double t = 1.0;
-  viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
-  for (int i = 1; i <= 3; ++i) {
-    viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
-    frame(t, false);
-    ASSERT_TRUE(viewer_.frame_quality().interactive);
-  }
+  double t = drag_interactive(1.0, 3);
   t += Viewer::kStillDelayS + 0.05;  // held still: the draft, then the antialiased still frame
   for (int still = 0; still < 2; ++still) {
     frame(t, false);
