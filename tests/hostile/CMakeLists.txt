@@ -19,15 +19,14 @@ if(QUATVIEW_SANITIZE)
   # these tests' ulimits and parallel writers. Leaks are checked in-process by the unit tests.
   list(APPEND hostile_environment ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
 endif()
-gtest_discover_tests(hostile_cli_tests PROPERTIES LABELS "cli;hostile" ENVIRONMENT "${hostile_environment}"
-                     DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(hostile_cli_tests DISCOVERY_TIMEOUT 60)
 
 find_package(Threads REQUIRED)
 # The model folder under a symlink-swapping attacker, in-process (thousands of loads in a second).
 add_executable(model_folder_race_tests model_folder_race_test.cpp)
 target_include_directories(model_folder_race_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/image)
 target_link_libraries(model_folder_race_tests PRIVATE gltf Threads::Threads GTest::gtest_main)
-gtest_discover_tests(model_folder_race_tests PROPERTIES LABELS "gltf;hostile")
+gtest_discover_tests(model_folder_race_tests)
 
 # Budgets per model and per command, and text from outside escaped on every stream: the binary again, on
 # the generated hostile glTF corpus and on files written at test time.
@@ -40,5 +39,9 @@ target_compile_definitions(budget_cli_tests PRIVATE
   HOSTILE_CORPUS_DIR="${PROJECT_BINARY_DIR}/tests/gltf/hostile_corpus"
   QUATVIEW_SANITIZED=$<BOOL:${QUATVIEW_SANITIZE}>)
 add_dependencies(budget_cli_tests quatview gltf_hostile_corpus)
-gtest_discover_tests(budget_cli_tests PROPERTIES LABELS "cli;hostile" ENVIRONMENT "${hostile_environment}"
-                     DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(budget_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Lists (labels, the environment) are set on the discovered tests by discovered_test_lists (tests/CMakeLists.txt).
+discovered_test_lists(hostile_cli TARGETS hostile_cli_tests budget_cli_tests LABELS cli hostile
+                      ENVIRONMENT ${hostile_environment})
+discovered_test_lists(hostile_race TARGETS model_folder_race_tests LABELS gltf hostile)

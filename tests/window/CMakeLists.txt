@@ -13,6 +13,6 @@ target_compile_definitions(window_tests PRIVATE
 add_dependencies(window_tests quatview)
 # QUATVIEW_GL_CHECKS=1: the window prints every GL error, and the test fails on it. drive_window.sh gives
 # each run its own XDG_CONFIG_HOME; the one here only backs it up, so the user's settings are never touched.
-gtest_discover_tests(window_tests PROPERTIES LABELS window RUN_SERIAL TRUE
-                     ENVIRONMENT "QUATVIEW_GL_CHECKS=1;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config"
-                     DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(window_tests PROPERTIES LABELS window RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+discovered_test_lists(window TARGETS window_tests
+                      ENVIRONMENT QUATVIEW_GL_CHECKS=1 XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config)
