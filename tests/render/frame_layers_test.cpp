@@ -26,6 +26,7 @@
 
 #include "hosts/imgui_layer.h"
 #include "image/image_compare.h"
+#include "input/input_event.h"
 #include "mesh/shapes.h"
 #include "platform/osmesa_context.h"
 #include "render/frame_target.h"
@@ -35,16 +36,6 @@
 
 namespace qv {
 namespace {
-
-InputEvent pointer(InputEvent::Type type, double t, float x, float y) {
-  InputEvent e;
-  e.type = type;
-  e.time_s = t;
-  e.x = x;
-  e.y = y;
-  e.button = MouseButton::left;
-  return e;
-}
 
 // The largest difference of any channel between two RGBA8 pictures of the same size, and how many
 // pixels differ at all.
@@ -102,9 +93,9 @@ class FrameLayers : public ::testing::Test {
   // A press at the view's centre and `moves` moves right, a frame after each, every one interactive;
   // returns the last move's time.
   double drag_interactive(double t, int moves) {
-    viewer_.handle(pointer(InputEvent::Type::press, t, 240.0f, 180.0f));
+    viewer_.handle(pointer_event(InputEvent::Type::press, t, 240.0f, 180.0f));
     for (int i = 1; i <= moves; ++i) {
-      viewer_.handle(pointer(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
+      viewer_.handle(pointer_event(InputEvent::Type::move, t += 0.02, 240.0f + 8.0f * i, 180.0f));
       frame(t, false);
       EXPECT_TRUE(viewer_.frame_quality().interactive) << "move " << i;
     }
@@ -141,15 +132,15 @@ TEST_F(FrameLayers, RepaintingOnlyWhatChangedEndsInTheFullPicture) {
   // toggle, each frame repainting only what it changed.
   for (int i = 0; i < 4; ++i) frame(0.1 * i, i > 0, &ui);
   double t = 1.0;
-  viewer_.handle(pointer(InputEvent::Type::press, t, 300.0f, 180.0f));
+  viewer_.handle(pointer_event(InputEvent::Type::press, t, 300.0f, 180.0f));
   long long repainted = 0;
   for (int i = 1; i <= 8; ++i) {
     t += 0.05;
-    viewer_.handle(pointer(InputEvent::Type::move, t, 300.0f + 12.0f * i, 180.0f + 5.0f * i));
+    viewer_.handle(pointer_event(InputEvent::Type::move, t, 300.0f + 12.0f * i, 180.0f + 5.0f * i));
     frame(t, true, &ui);
     for (const PixelRect& r : viewer_.repainted()) repainted += static_cast<long long>(r.w) * r.h;
   }
-  viewer_.handle(pointer(InputEvent::Type::release, t, 396.0f, 220.0f));
+  viewer_.handle(pointer_event(InputEvent::Type::release, t, 396.0f, 220.0f));
   frame(t += 0.05, true, &ui);
   viewer_.settings().shading = Shading::flat;  // the Model panel's radio button changes with it
   frame(t += 0.05, true, &ui);
@@ -338,7 +329,7 @@ TEST_F(FrameLayers, AStillFrameInPiecesIsAbandonedByInputThatChangesThePicture) 
   const long long abandoned = viewer_.frame_composition().stills_abandoned();
 
   // The drag moves on before the still frame is complete.
-  EXPECT_TRUE(viewer_.handle(pointer(InputEvent::Type::move, t += 0.01, 300.0f, 200.0f)));
+  EXPECT_TRUE(viewer_.handle(pointer_event(InputEvent::Type::move, t += 0.01, 300.0f, 200.0f)));
   EXPECT_FALSE(viewer_.still_in_progress());
   EXPECT_EQ(viewer_.frame_composition().stills_abandoned(), abandoned + 1);
   viewer_.draw_still_pieces(0.0);
